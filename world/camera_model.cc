@@ -137,4 +137,8 @@ double CameraModel::GroundWidthPixelsAtRow(int row, double width_m) const {
   return std::abs(right->x() - left->x());
 }
 
+double CameraModel::HorizontalFov() const {
+  return std::atan(cx_ / fx_) + std::atan((width_ - cx_) / fx_);
+}
+
 }  // namespace povbench

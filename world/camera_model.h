@@ -44,6 +44,8 @@ class CameraModel {
   double cx() const { return cx_; }
   double cy() const { return cy_; }
   double pitch() const { return pitch_; }  // Radians, down positive.
+  // Radians between the left and right image borders.
+  double HorizontalFov() const;
   double mount_height() const { return mount_height_; }
   double mount_forward() const { return mount_forward_; }
   double depth_range() const { return depth_range_; }

@@ -24,11 +24,18 @@ dwa::DwaConfig IdwaDefaults() {
 }  // namespace
 
 std::vector<ParamSpec> IdwaPlanner::Params() {
-  return dwa::DwaParams(IdwaDefaults());
+  std::vector<ParamSpec> params = dwa::DwaParams(IdwaDefaults());
+  params.push_back(ParamSpec::Number(
+      "memory", 10.0, 0.0, 60.0,
+      "s obstacle points that left the view are remembered (0: only what "
+      "is in view; the same memory as POVNav's safety_memory)"));
+  return params;
 }
 
 IdwaPlanner::IdwaPlanner(const ParamValues& params, const PlannerContext& context)
-    : context_(context), config_(dwa::DwaConfigFrom(params)) {}
+    : context_(context),
+      config_(dwa::DwaConfigFrom(params)),
+      memory_(params.Number("memory"), kMemoryRange) {}
 
 PlannerNeeds IdwaPlanner::needs() const {
   PlannerNeeds n;
@@ -42,8 +49,12 @@ Action IdwaPlanner::Act(const Observation& o, PlannerTrace* trace) {
     throw std::runtime_error("i-DWA needs the mask and the depth image");
   }
   VisualHorizon(o.mask, &psi_);
-  const motion::PointObstacleField field(
-      idwa::ImageObstaclePoints(psi_, o.depth, context_.camera));
+  std::vector<Eigen::Vector2d> points =
+      idwa::ImageObstaclePoints(psi_, o.depth, context_.camera);
+  memory_.Update(o.v, o.omega, o.dt, points, context_.camera);
+  const std::vector<Eigen::Vector2d> remembered = memory_.OutOfView();
+  points.insert(points.end(), remembered.begin(), remembered.end());
+  const motion::PointObstacleField field(std::move(points));
   const dwa::DwaDecision decision =
       dwa::Decide(config_, o.robot, o.v, o.omega, o.dt, o.goal_body,
                   o.goal_tolerance, field);

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "planners/dwa/dwa_core.h"
+#include "planners/motion/point_memory.h"
 #include "planners/planner.h"
 
 namespace povbench {
@@ -22,6 +23,9 @@ class IdwaPlanner : public Planner {
  private:
   PlannerContext context_;
   dwa::DwaConfig config_;
+  // Remembered points within this range: what the robot turns past.
+  static constexpr double kMemoryRange = 2.0;
+  motion::PointMemory memory_;
   std::vector<int> psi_;
 };
 

@@ -1,6 +1,7 @@
 add_library(povbench_povnav
   features.cc
   free_space.cc
+  goal_corridor.cc
   hog.cc
   objectives.cc
   pareto.cc

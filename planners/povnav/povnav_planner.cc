@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "planners/povnav/features.h"
+#include "planners/povnav/goal_corridor.h"
 #include "planners/vision/horizon.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/pareto.h"
@@ -62,10 +63,18 @@ std::vector<ParamSpec> PovNavPlanner::Params() {
                          "(povbench's addition; false: the paper's servo)"),
       ParamSpec::Number("safety_horizon", 1.5, 0.2, 10.0,
                         "s the governor rolls each command out for"),
+      ParamSpec::Number("safety_memory", 10.0, 0.0, 60.0,
+                        "s the governor remembers horizon points that left "
+                        "the view (0: only what is in view)"),
       ParamSpec::Number("speed", 1.0, 0.05, 1.0,
                         "fraction of the robot's v_max used"),
       ParamSpec::Number("turn_rate", 0.8, 0.05, 1.0,
                         "fraction of omega_max when turning in place"),
+      ParamSpec::Number("final_approach", 2.5, 0.0, 50.0,
+                        "m: a goal in view nearer than this, with a corridor "
+                        "of the footprint (with margin) to it on visible "
+                        "navigable ground, is driven at directly "
+                        "(povbench's addition; 0: the paper's HOG only)"),
       ParamSpec::Number("behind_hysteresis", 0.6, 0.0, 1.5,
                         "rad beyond pi/2 the goal may fall while following "
                         "a path before the robot turns to it in place"),
@@ -125,11 +134,15 @@ PovNavPlanner::PovNavPlanner(const ParamValues& params,
       turn_rate_(params.Number("turn_rate") * context.robot.omega_max),
       behind_hysteresis_(params.Number("behind_hysteresis")),
       safety_(params.Boolean("safety")),
+      final_approach_m_(params.Number("final_approach")),
+      memory_(params.Number("safety_memory"), kMemoryRange),
       servo_(Gains(params, context, frame_)),
       min_hog_distance_(
           ProximityPixels(context.camera, frame_, params.Number("min_subgoal"))),
       lambda_stop_px_(
-          ProximityPixels(context.camera, frame_, params.Number("lambda_stop"))) {
+          ProximityPixels(context.camera, frame_, params.Number("lambda_stop"))),
+      lambda_free_px_(
+          ProximityPixels(context.camera, frame_, params.Number("lambda0"))) {
 
   governor_.horizon = params.Number("safety_horizon");
   const auto row = context.camera.RowOfGroundForward(params.Number("lookahead"));
@@ -140,6 +153,55 @@ PlannerNeeds PovNavPlanner::needs() const {
   PlannerNeeds n;
   n.mask = true;
   return n;
+}
+
+std::optional<HorizonPixel> PovNavPlanner::GoalInView(const Observation& o) const {
+  const auto pixel = context_.camera.ProjectGround(o.goal_body);
+  if (!pixel || o.goal_body.norm() > final_approach_m_) {
+    return std::nullopt;
+  }
+  const int u = static_cast<int>(std::floor(pixel->x()));
+  // A goal below the image is in the blind zone in front of the camera:
+  // aim at its column on the bottom row. A tall obstacle there would hide
+  // the bottom row, so a navigable bottom row means the zone is clear.
+  const int v = std::min(static_cast<int>(std::floor(pixel->y())), frame_.height - 1);
+  if (!CorridorOnNavigableGround(psi_, frame_.height, clearance_.obstacle,
+                                 frame_.u_s, u, v)) {
+    return std::nullopt;
+  }
+  HorizonPixel goal;
+  goal.u = u;
+  goal.v = v;
+  goal.p = frame_.FromPixel(u, v);
+  goal.f1 = 0.0;
+  goal.f2 = Distance(goal.p);
+  return goal;
+}
+
+Action PovNavPlanner::FinalApproach(const HorizonPixel& goal, double theta,
+                                    const Observation& o, PlannerTrace* trace) {
+  // The corridor is clear ground, so the horizon's proximity (a wall the
+  // goal sits in front of) must not stop the robot short of the goal; the
+  // safety governor still checks every command against the horizon.
+  blocked_side_ = 0.0;
+  mode_ = Mode::kServo;
+  previous_hog_ = context_.camera.GroundPoint(goal.u + 0.5, goal.v + 0.5);
+  const Vector2d aim(goal.u + 0.5, goal.v + 0.5);
+  // A goal in the blind zone below the image has no pixel to align with
+  // (the bottom-row pixel standing in for it lies almost beside p^s, at
+  // phi near +-pi/2): steer by its bearing instead, one radian per radian.
+  const auto pixel = context_.camera.ProjectGround(o.goal_body);
+  const bool blind = pixel && pixel->y() >= frame_.height;
+  const double phi = blind ? theta : PlanningAngle(goal.p);
+  const double phi_per_yaw =
+      blind ? 1.0 : AlignmentPerYaw(context_.camera, frame_, aim);
+  if (trace != nullptr) {
+    trace->notes["mode"] = "final_approach";
+    trace->points.push_back({"hog", TraceFrame::kImage, aim, Rgb(0, 90, 255), 6});
+    trace->scalars["phi"] = phi;
+    trace->scalars["theta"] = theta;
+  }
+  return servo_.Step(lambda_free_px_, phi, o.dt, phi_per_yaw);
 }
 
 bool PovNavPlanner::FarEnough(const Vector2d& p,
@@ -233,8 +295,14 @@ Action PovNavPlanner::Blocked(double theta, PlannerTrace* trace) {
   for (int u = 0; u < w; ++u) {
     (u < w / 2 ? left : right) += h - psi_[u];
   }
-  // Keep turning the same way while blocked, or it would dither.
+  // Keep turning the same way while blocked, or it would dither. With the
+  // goal out of view, turn towards it: turning away would put it behind,
+  // and the turn to the goal behind would undo this one for ever.
   double side = blocked_side_;
+  const double half_fov = 0.5 * context_.camera.HorizontalFov();
+  if (side == 0.0 && std::abs(theta) > half_fov) {
+    side = theta >= 0.0 ? 1.0 : -1.0;
+  }
   if (side == 0.0) {
     side = left > right ? 1.0 : (right > left ? -1.0 : 0.0);
   }
@@ -300,6 +368,14 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
       trace->notes["mode"] = "goal_behind";
     }
     return {0.0, (theta >= 0.0 ? 1.0 : -1.0) * turn_rate_};
+  }
+  // The goal in view with clear ground to it: the paper's HOG always lies
+  // on the horizon (and at least min_subgoal away), so a goal just in front
+  // of a wall would otherwise never be approached.
+  if (final_approach_m_ > 0.0) {
+    if (const auto goal = GoalInView(o)) {
+      return FinalApproach(*goal, theta, o, trace);
+    }
   }
   if (variant_ == Variant::kPog) {
     if (trace != nullptr) {
@@ -380,11 +456,20 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
 
 Action PovNavPlanner::Act(const Observation& o, PlannerTrace* trace) {
   const Action desired = Decide(o, trace);
-  if (!safety_ || (desired.v == 0.0 && desired.omega == 0.0)) {
+  if (!safety_) {
     return desired;
   }
-  const motion::PointObstacleField horizon(
-      HorizonGroundPoints(psi_, context_.camera, kGovernorRange));
+  // Decide() computed this frame's horizon; the memory follows every tick,
+  // moving or not, so that it stays in step with the motion.
+  std::vector<Vector2d> points =
+      HorizonGroundPoints(psi_, context_.camera, kGovernorRange);
+  memory_.Update(o.v, o.omega, o.dt, points, context_.camera);
+  if (desired.v == 0.0 && desired.omega == 0.0) {
+    return desired;
+  }
+  const std::vector<Vector2d> remembered = memory_.OutOfView();
+  points.insert(points.end(), remembered.begin(), remembered.end());
+  const motion::PointObstacleField horizon(std::move(points));
   const GovernedAction governed =
       GovernCommand(desired, horizon, o.robot, o.dt, governor_);
   if (trace != nullptr) {

@@ -9,6 +9,7 @@
 #include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/planning_frame.h"
+#include "planners/motion/point_memory.h"
 #include "planners/povnav/safety_governor.h"
 #include "planners/povnav/servo.h"
 
@@ -46,6 +47,11 @@ class PovNavPlanner : public Planner {
   std::vector<size_t> Candidates(double goal_angle,
                                  const std::optional<Eigen::Vector2d>& previous,
                                  std::vector<povnav::HorizonPixel>* pixels) const;
+  // The goal's pixel when it is in view and a body-wide corridor to it
+  // lies on navigable ground (goal_corridor.h), within final_approach.
+  std::optional<povnav::HorizonPixel> GoalInView(const Observation& o) const;
+  Action FinalApproach(const povnav::HorizonPixel& goal, double theta,
+                       const Observation& o, PlannerTrace* trace);
   bool FarEnough(const Eigen::Vector2d& p,
                  const std::optional<Eigen::Vector2d>& previous) const;
 
@@ -63,13 +69,19 @@ class PovNavPlanner : public Planner {
   double turn_rate_;
   double behind_hysteresis_;
   bool safety_;
+  double final_approach_m_;
   povnav::GovernorConfig governor_;
   // Horizon points farther than this cannot be reached within the
   // governor's horizon.
   static constexpr double kGovernorRange = 4.0;
+  // Remembered points farther than this are behind the robot's concerns:
+  // it turns past what is beside it.
+  static constexpr double kMemoryRange = 2.0;
+  motion::PointMemory memory_;
   povnav::VisualServo servo_;
   double min_hog_distance_;  // px: min_subgoal as a pixel distance.
   double lambda_stop_px_;
+  double lambda_free_px_;  // px: lambda0, the proximity of full speed.
   double blocked_side_ = 0.0;  // +1 left, -1 right while turning blocked.
   Mode mode_ = Mode::kStopped;
   std::optional<Eigen::Vector2d> previous_hog_;  // Ground point in B.

@@ -7,6 +7,7 @@
 
 #include "planners/povnav/features.h"
 #include "planners/povnav/free_space.h"
+#include "planners/povnav/goal_corridor.h"
 #include "planners/povnav/hog.h"
 #include "planners/vision/horizon.h"
 #include "planners/povnav/objectives.h"
@@ -275,6 +276,38 @@ TEST(VisualPath, BlockedWhenAnObstacleSitsAtTheBottom) {
   free.Compute(psi, 480, clearance, 320.0, 3);
   ASSERT_FALSE(free.blocked());
   EXPECT_EQ(free.start_column(), 201 + clearance.obstacle[479]);
+}
+
+// The final-approach corridor on a 40 x 100 image whose ground reaches row
+// 20 everywhere, from the bottom row at column 20 (pixel centre 20.5 is
+// not used: the segment starts at start_u itself). Rows of the segment to
+// (u, v): centre(r) = 20 + (99 - r) / (99 - v) * (u + 0.5 - 20).
+TEST(GoalCorridor, ClearBlockedAndAtTheBorders) {
+  constexpr int kHeight = 100;
+  std::vector<int> psi(40, 20);
+  const std::vector<int> half2(kHeight, 2);
+  EXPECT_TRUE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 10, 30));
+  // Above the horizon is not ground, nor is a goal outside the image.
+  EXPECT_FALSE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 10, 19));
+  EXPECT_FALSE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 40, 30));
+  EXPECT_FALSE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 10, kHeight));
+  // A post over columns 14..16 standing up to row 89. At row 89 the centre
+  // is 20 - 10/69 * 9.5 = 18.62, so the corridor spans columns 16..20 and
+  // meets it, though the goal pixel itself is on open ground.
+  for (int u = 14; u <= 16; ++u) {
+    psi[u] = 90;
+  }
+  EXPECT_FALSE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 10, 30));
+  // The same post beside a corridor to the right (columns >= 18) is no
+  // obstacle to it.
+  EXPECT_TRUE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 30, 30));
+  // A half width of 5 beside the image border: columns beyond it are unseen
+  // and ignored, as FreeSpace ignores them.
+  const std::vector<int> half5(kHeight, 5);
+  std::vector<int> open(40, 20);
+  EXPECT_TRUE(CorridorOnNavigableGround(open, kHeight, half5, 1.0, 1, 30));
+  open[0] = 50;  // but a seen column at the border still counts
+  EXPECT_FALSE(CorridorOnNavigableGround(open, kHeight, half5, 1.0, 1, 30));
 }
 
 TEST(Features, ProximityOnAKnownShape) {

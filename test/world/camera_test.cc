@@ -218,6 +218,16 @@ TEST(Camera, TerrainStripShowsAtThePredictedRows) {
   EXPECT_EQ(mask.at<uint8_t>(0, 320), 0) << "sky is never navigable";
 }
 
+TEST(Camera, HorizontalFovIsTheSpecifiedOneOrTheIntrinsicsOne) {
+  CameraSpec spec;
+  EXPECT_NEAR(CameraModel(spec).HorizontalFov(), 69.4 * kPi / 180.0, 1e-12);
+  // An off-centre principal point: atan(100/500) left + atan(540/500) right.
+  spec.fx = 500.0;
+  spec.cx = 100.0;
+  EXPECT_NEAR(CameraModel(spec).HorizontalFov(),
+              std::atan(0.2) + std::atan(1.08), 1e-12);
+}
+
 TEST(Camera, CalibrationRoundTripsGroundPoints) {
   for (double pitch : {0.0, 10.0, 25.0}) {
     CameraSpec spec;
