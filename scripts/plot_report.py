@@ -99,7 +99,9 @@ def success_rate(report, out):
     ax.set_ylim(0, 1.05)
     ax.set_ylabel("success rate")
     ax.set_xlabel("environment")
-    n = max((r["n"] for r in report["summary"]), default=0)
+    # The bars are per environment: the "all" rows are not plotted.
+    ns = sorted({r["n"] for r in report["summary"] if r["scenario"] in scenarios})
+    n = "/".join(str(k) for k in ns) if ns else "0"
     ax.set_title(f"Success rate, Wilson 95% intervals (n = {n} per bar)")
     ax.legend(ncol=len(planners), loc="lower left", frameon=False,
               bbox_to_anchor=(0, 1.08))
