@@ -14,9 +14,11 @@ namespace povbench {
 // carry a constant offset.
 struct OdometrySpec {
   double goal_offset_sigma = 0.0;  // m, one draw per episode.
-  double drift_per_metre = 0.0;    // m of position error per metre driven.
-  double yaw_drift_per_radian = 0.0;  // rad of yaw error per radian turned.
-  double yaw_drift_per_metre = 0.0;   // rad of yaw error per metre driven.
+  // Random-walk intensities: after L metres (or radians) the error per
+  // axis has standard deviation d sqrt(L), whatever the step size.
+  double drift_per_metre = 0.0;       // m per sqrt(m) driven, per axis.
+  double yaw_drift_per_radian = 0.0;  // rad per sqrt(rad) turned.
+  double yaw_drift_per_metre = 0.0;   // rad per sqrt(m) driven.
 
   bool exact() const {
     return goal_offset_sigma == 0.0 && drift_per_metre == 0.0 &&

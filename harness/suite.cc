@@ -183,6 +183,18 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
     std::vector<std::pair<std::string, nlohmann::json>> variants = {{name, params}};
     if (p.Has("sweep")) {
       variants = ExpandSweep(name, params, p.raw()["sweep"], file, p.path() + ".sweep");
+      // Check each swept value on its own first, so that an unknown name or
+      // a bad value is reported where it is written (planners[i].sweep.w1),
+      // not at the variant's params, where it does not appear.
+      const PlannerInfo& info = registry.Get(type, file, p.path() + ".type");
+      const nlohmann::json& sweep = p.raw()["sweep"];
+      for (auto it = sweep.begin(); it != sweep.end(); ++it) {
+        for (const nlohmann::json& value : it.value()) {
+          nlohmann::json one = nlohmann::json::object();
+          one[it.key()] = value;
+          ResolveParams(info.params, one, file, p.path() + ".sweep");
+        }
+      }
     }
     for (auto& [variant_name, variant_params] : variants) {
       if (!variant_names.insert(variant_name).second) {
