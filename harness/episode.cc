@@ -160,6 +160,7 @@ EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
         wall_ms.push_back(timer.WallMs());
         result.compute_hist.Add(wall_ms.back());
         cpu_ms.push_back(timer.CpuMs());
+        result.compute_cpu_hist.Add(cpu_ms.back());
       } catch (const std::exception& e) {
         finish(Outcome::kPlannerError,
                std::string("the planner threw: ") + e.what());

@@ -80,6 +80,26 @@ ComputeStats StatsFromJson(const nlohmann::json& j) {
   return s;
 }
 
+nlohmann::json HistogramJson(const TimeHistogram& h) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [bin, n] : h.bins) {
+    j[std::to_string(bin)] = n;
+  }
+  return j;
+}
+
+void ReadHistogram(const nlohmann::json& j, const char* key, TimeHistogram* h) {
+  if (!j.contains(key) || !j[key].is_object()) {
+    return;
+  }
+  for (auto it = j[key].begin(); it != j[key].end(); ++it) {
+    if (!it.value().is_number_integer()) {
+      throw std::invalid_argument(std::string(key) + " counts must be integers");
+    }
+    h->bins[std::stoi(it.key())] = it.value().get<int>();
+  }
+}
+
 }  // namespace
 
 int TimeHistogram::Bin(double ms) {
@@ -157,11 +177,8 @@ nlohmann::json ToJson(const EpisodeResult& r) {
       {"compute_ms", StatsJson(r.compute_ms)},
       {"compute_cpu_ms", StatsJson(r.compute_cpu_ms)},
   };
-  nlohmann::json hist = nlohmann::json::object();
-  for (const auto& [bin, n] : r.compute_hist.bins) {
-    hist[std::to_string(bin)] = n;
-  }
-  j["compute_hist"] = std::move(hist);
+  j["compute_hist"] = HistogramJson(r.compute_hist);
+  j["compute_cpu_hist"] = HistogramJson(r.compute_cpu_hist);
   for (auto it = r.extra.begin(); it != r.extra.end(); ++it) {
     j[it.key()] = it.value();
   }
@@ -207,14 +224,9 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   r.actions = static_cast<int>(NumberOr(j, "actions", 0.0));
   if (j.contains("compute_ms")) r.compute_ms = StatsFromJson(j["compute_ms"]);
   if (j.contains("compute_cpu_ms")) r.compute_cpu_ms = StatsFromJson(j["compute_cpu_ms"]);
-  if (j.contains("compute_hist") && j["compute_hist"].is_object()) {
-    for (auto it = j["compute_hist"].begin(); it != j["compute_hist"].end(); ++it) {
-      if (!it.value().is_number_integer()) {
-        throw std::invalid_argument("compute_hist counts must be integers");
-      }
-      r.compute_hist.bins[std::stoi(it.key())] = it.value().get<int>();
-    }
-  }
+  ReadHistogram(j, "compute_hist", &r.compute_hist);
+  // Absent from reports older than the CPU-time gate: left empty.
+  ReadHistogram(j, "compute_cpu_hist", &r.compute_cpu_hist);
   if (j.contains("trajectory") && j["trajectory"].is_array()) {
     for (const auto& s : j["trajectory"]) {
       if (!s.is_array() || s.size() < 6) {
@@ -230,7 +242,7 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
       "path_length_m", "optimal_length_m", "spl", "min_clearance_m",
       "collisions", "nonnavigable_m", "jerk_rms", "angular_jerk_rms",
       "final_distance_m", "actions", "compute_ms", "compute_cpu_ms",
-      "compute_hist", "trajectory"};
+      "compute_hist", "compute_cpu_hist", "trajectory"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::find(std::begin(kKnown), std::end(kKnown), it.key()) ==
         std::end(kKnown)) {

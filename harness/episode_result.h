@@ -65,6 +65,7 @@ struct EpisodeResult {
   ComputeStats compute_ms;      // Wall time around the planner call.
   ComputeStats compute_cpu_ms;  // Thread CPU time around it.
   TimeHistogram compute_hist;   // Of compute_ms, for pooled percentiles.
+  TimeHistogram compute_cpu_hist;  // Of compute_cpu_ms, likewise.
   std::vector<TrajectorySample> trajectory;  // Optional, at control ticks.
   nlohmann::json extra = nlohmann::json::object();  // Study-specific keys.
 

@@ -15,7 +15,7 @@ GateRules ReadGateRules(const std::string& file) {
   const JsonNode root(doc, file, "");
   root.ExpectOnlyKeys({"success_drop", "mcnemar_alpha", "spl_drop",
                        "collisions_increase", "compute_p95_ratio",
-                       "compute_floor_ms"});
+                       "compute_floor_ms", "compute_clock"});
   GateRules r;
   r.success_drop = root.NumberOr("success_drop", r.success_drop);
   r.mcnemar_alpha = root.NumberOr("mcnemar_alpha", r.mcnemar_alpha);
@@ -23,6 +23,13 @@ GateRules ReadGateRules(const std::string& file) {
   r.collisions_increase = root.IntOr("collisions_increase", r.collisions_increase);
   r.compute_p95_ratio = root.NumberOr("compute_p95_ratio", r.compute_p95_ratio);
   r.compute_floor_ms = root.NumberOr("compute_floor_ms", r.compute_floor_ms);
+  if (root.Has("compute_clock")) {
+    const JsonNode clock = root.At("compute_clock");
+    r.compute_clock = clock.String();
+    if (r.compute_clock != "cpu" && r.compute_clock != "wall") {
+      clock.Fail("expected \"cpu\" or \"wall\"");
+    }
+  }
   return r;
 }
 
@@ -109,10 +116,15 @@ GateResult Gate(const Report& baseline, const Report& current,
             "<= " + std::to_string(ceiling), now.collisions <= ceiling);
     }
     if (rules.compute_p95_ratio >= 0.0) {
+      // A report from before CPU times were kept has none: use wall time.
+      const bool cpu = rules.compute_clock == "cpu" && was.compute_cpu_p95_ms > 0.0 &&
+                       now.compute_cpu_p95_ms > 0.0;
+      const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
+      const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
       const double ceiling =
-          rules.compute_p95_ratio * std::max(was.compute_p95_ms, rules.compute_floor_ms);
-      check("compute p95 ms", Fixed(was.compute_p95_ms, 3), Fixed(now.compute_p95_ms, 3),
-            "<= " + Fixed(ceiling, 3), now.compute_p95_ms <= ceiling);
+          rules.compute_p95_ratio * std::max(before, rules.compute_floor_ms);
+      check(cpu ? "compute p95 ms (cpu)" : "compute p95 ms", Fixed(before, 3),
+            Fixed(after, 3), "<= " + Fixed(ceiling, 3), after <= ceiling);
     }
   }
   if (result.compared_rows == 0) {

@@ -18,6 +18,9 @@ struct GateRules {
   int collisions_increase = 0;  // Collision episodes may grow by this many.
   double compute_p95_ratio = 1.5;  // p95 compute may grow by this factor,
   double compute_floor_ms = 0.25;  // measured from at least this p95.
+  // "cpu": the planner call's thread CPU time, which a busy machine does not
+  // inflate (the default, for CI runners); "wall": the steady clock.
+  std::string compute_clock = "cpu";
 };
 
 // Throws InputError naming the file and key (unknown keys included).

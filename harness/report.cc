@@ -68,6 +68,7 @@ SummaryRow Summarize(const std::string& scenario, const std::string& planner,
   std::vector<double> spl, path_common, optimal_common, time_success,
       nonnavigable, clearance, jerk, barn_score;
   TimeHistogram pooled;
+  TimeHistogram pooled_cpu;
   double compute_sum = 0.0;
   int actions = 0;
   for (const EpisodeResult* e : episodes) {
@@ -92,6 +93,7 @@ SummaryRow Summarize(const std::string& scenario, const std::string& planner,
       optimal_common.push_back(e->optimal_length_m);
     }
     pooled.Merge(e->compute_hist);
+    pooled_cpu.Merge(e->compute_cpu_hist);
     compute_sum += e->compute_ms.mean * e->compute_ms.n;
     actions += e->compute_ms.n;
     row.compute_max_ms = std::max(row.compute_max_ms, e->compute_ms.max);
@@ -112,6 +114,8 @@ SummaryRow Summarize(const std::string& scenario, const std::string& planner,
   row.compute_mean_ms = actions > 0 ? compute_sum / actions : 0.0;
   row.compute_p50_ms = pooled.Quantile(0.5);
   row.compute_p95_ms = pooled.Quantile(0.95);
+  row.compute_cpu_p50_ms = pooled_cpu.Quantile(0.5);
+  row.compute_cpu_p95_ms = pooled_cpu.Quantile(0.95);
   for (const auto& [name, count] : outcomes) {
     row.outcomes.emplace_back(name, count);
   }
@@ -264,7 +268,10 @@ nlohmann::json ToJson(const Report& report) {
                         {{"mean", r.compute_mean_ms},
                          {"p50", r.compute_p50_ms},
                          {"p95", r.compute_p95_ms},
-                         {"max", r.compute_max_ms}}}});
+                         {"max", r.compute_max_ms}}},
+                       {"compute_cpu_ms",
+                        {{"p50", r.compute_cpu_p50_ms},
+                         {"p95", r.compute_cpu_p95_ms}}}});
     if (r.barn_score) {
       summary.back()["barn_score"] = *r.barn_score;
     }

@@ -41,6 +41,10 @@ struct SummaryRow {
   double compute_p50_ms = 0.0;
   double compute_p95_ms = 0.0;
   double compute_max_ms = 0.0;
+  // Thread CPU time of the planner call, pooled: unlike wall time it does
+  // not grow when the machine is busy with other work, so CI gates on it.
+  double compute_cpu_p50_ms = 0.0;
+  double compute_cpu_p95_ms = 0.0;
 };
 
 // Paired tests between two planners on the same pairs of a scenario.

@@ -13,8 +13,8 @@ namespace {
 using ::testing::HasSubstr;
 
 // Two scenarios, one planner, ten pairs each, 8 successes in each, every
-// action about `ms` milliseconds.
-Report Baseline(double ms = 1.0) {
+// action about `ms` milliseconds of wall time and `cpu_ms` of CPU time.
+Report Baseline(double ms = 1.0, double cpu_ms = 1.0) {
   Report r;
   for (const char* s : {"e1", "e2"}) {
     for (int pair = 0; pair < 10; ++pair) {
@@ -29,6 +29,9 @@ Report Baseline(double ms = 1.0) {
       e.compute_ms = {ms, ms, ms, ms, 50};
       for (int k = 0; k < 50; ++k) {
         e.compute_hist.Add(ms);
+        if (cpu_ms >= 0.0) {  // < 0: a report without CPU times
+          e.compute_cpu_hist.Add(cpu_ms);
+        }
       }
       r.episodes.push_back(e);
     }
@@ -65,20 +68,44 @@ TEST(Gate, FailsASuccessDropOfTwentyPoints) {
 }
 
 TEST(Gate, FailsDoubledComputeP95AndSaysWhy) {
-  const Report base = Baseline(1.0);
-  const Report slow = Baseline(2.0);
+  const Report base = Baseline(1.0, 1.0);
+  const Report slow = Baseline(2.0, 2.0);
   const GateResult g = Gate(base, slow, GateRules{}, "r.json");
   EXPECT_FALSE(g.passed);
   int failed = 0;
   for (const GateCheck& c : g.checks) {
     if (!c.passed) {
       ++failed;
-      EXPECT_EQ(c.rule, "compute p95 ms");
+      EXPECT_EQ(c.rule, "compute p95 ms (cpu)");
     }
   }
   EXPECT_EQ(failed, 3);
   // Within the ratio it passes: 1.3 x is under the default 1.5 x.
-  EXPECT_TRUE(Gate(base, Baseline(1.3), GateRules{}, "r.json").passed);
+  EXPECT_TRUE(Gate(base, Baseline(1.3, 1.3), GateRules{}, "r.json").passed);
+}
+
+TEST(Gate, ComputeIsGatedOnCpuTimeUnlessWallIsAskedFor) {
+  // A busy runner: wall time tripled by preemption, CPU time unchanged.
+  const Report base = Baseline(1.0, 1.0);
+  const Report busy = Baseline(3.0, 1.0);
+  EXPECT_TRUE(Gate(base, busy, GateRules{}, "r.json").passed);
+  GateRules wall;
+  wall.compute_clock = "wall";
+  const GateResult g = Gate(base, busy, wall, "r.json");
+  EXPECT_FALSE(g.passed);
+  for (const GateCheck& c : g.checks) {
+    if (!c.passed) {
+      EXPECT_EQ(c.rule, "compute p95 ms");
+    }
+  }
+  // A baseline without CPU times (an older report) falls back to wall time.
+  const GateResult old = Gate(Baseline(1.0, -1.0), busy, GateRules{}, "r.json");
+  EXPECT_FALSE(old.passed);
+  for (const GateCheck& c : old.checks) {
+    if (!c.passed) {
+      EXPECT_EQ(c.rule, "compute p95 ms");
+    }
+  }
 }
 
 TEST(Gate, PairedDropByMcNemarAndRulesOff) {

@@ -34,6 +34,7 @@ nlohmann::json Deterministic(const Report& report) {
     j.erase("compute_ms");
     j.erase("compute_cpu_ms");
     j.erase("compute_hist");
+    j.erase("compute_cpu_hist");
     out.push_back(std::move(j));
   }
   return out;
