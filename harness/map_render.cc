@@ -44,7 +44,26 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
                   const std::vector<MapTrack>& tracks, const MapStyle& style) {
   const double k = style.pixels_per_metre;
   const int w = static_cast<int>(std::ceil(s.arena_size.x() * k)) + 2 * style.margin;
-  const int h = static_cast<int>(std::ceil(s.arena_size.y() * k)) + 2 * style.margin;
+  const int arena_h = static_cast<int>(std::ceil(s.arena_size.y() * k)) + 2 * style.margin;
+  // The legend follows the 5 m scale bar and wraps onto extra lines below
+  // when the arena is too narrow for it (a 20 m wide road, three planners).
+  constexpr double kFont = 0.45;
+  constexpr int kLine = 20;
+  const int legend_x0 = style.margin + static_cast<int>(5 * k) + 50;
+  std::vector<cv::Point> legend_at;
+  int lx = legend_x0, line = 0;
+  for (const MapTrack& t : tracks) {
+    int baseline = 0;
+    const int width =
+        40 + cv::getTextSize(t.label, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, &baseline).width;
+    if (lx > style.margin && lx + width > w) {
+      lx = style.margin;
+      ++line;
+    }
+    legend_at.emplace_back(lx, line * kLine);
+    lx += width;
+  }
+  const int h = arena_h + line * kLine;
   cv::Mat map(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   auto px = [&](const Eigen::Vector2d& p) { return MapPixel(s, style, p); };
   auto poly = [&](const Polygon& polygon) {
@@ -117,19 +136,17 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
              cv::Scalar(0, 0, 220), 2, cv::LINE_AA);
   cv::circle(map, px(goal), 3, cv::Scalar(0, 0, 220), cv::FILLED, cv::LINE_AA);
   // Scale bar (5 m) and legend.
-  const cv::Point bar0(style.margin, h - style.margin / 2);
-  const cv::Point bar1(style.margin + static_cast<int>(5 * k), h - style.margin / 2);
+  const cv::Point bar0(style.margin, arena_h - style.margin / 2);
+  const cv::Point bar1(style.margin + static_cast<int>(5 * k), arena_h - style.margin / 2);
   cv::line(map, bar0, bar1, cv::Scalar(0, 0, 0), 2);
   cv::putText(map, "5 m", bar1 + cv::Point(6, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  int x = bar1.x + 50;
-  for (const MapTrack& t : tracks) {
-    cv::line(map, {x, bar0.y}, {x + 20, bar0.y}, t.colour, 3);
-    cv::putText(map, t.label, {x + 25, bar0.y + 5}, cv::FONT_HERSHEY_SIMPLEX,
-                0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    int baseline = 0;
-    x += 40 + cv::getTextSize(t.label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1,
-                              &baseline).width;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const int x = legend_at[i].x;
+    const int y = bar0.y + legend_at[i].y;
+    cv::line(map, {x, y}, {x + 20, y}, tracks[i].colour, 3);
+    cv::putText(map, tracks[i].label, {x + 25, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
+                kFont, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   return map;
 }
