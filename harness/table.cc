@@ -1,5 +1,6 @@
 #include "harness/table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -154,14 +155,42 @@ void MarkBest(std::vector<Row>* rows, const std::vector<double>& values,
   }
 }
 
+// Whether any scenario of the report has terrain regions: then metres off
+// the navigable set are worth a column (selective navigation).
+bool HasTerrain(const Report& report) {
+  const auto it = report.context.find("scenarios");
+  if (it == report.context.end() || !it->is_object()) {
+    return false;
+  }
+  for (const auto& [name, geometry] : it->items()) {
+    const auto regions = geometry.find("regions");
+    if (regions != geometry.end() && regions->is_array() && !regions->empty()) {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::string LongTable(const Report& report, TableFormat format) {
-  const std::vector<std::string> header = {
+  std::vector<std::string> header = {
       "Scenario", "Planner", "n", "Success [95% CI]", "SPL",
       "Path m (common)", "Time s", "Collisions", "Compute p50/p95 ms"};
-  const std::vector<bool> numeric = {false, false, true, true, true, true, true, true, true};
+  std::vector<bool> numeric = {false, false, true, true, true, true, true, true, true};
+  // Optional columns, after the fixed ones so their indices stay put.
+  const bool barn = std::any_of(report.summary.begin(), report.summary.end(),
+                                [](const SummaryRow& s) { return s.barn_score.has_value(); });
+  const bool terrain = HasTerrain(report);
+  if (terrain) {
+    header.push_back("Off-nav m");
+    numeric.push_back(true);
+  }
+  if (barn) {
+    header.push_back("BARN score");
+    numeric.push_back(true);
+  }
   std::vector<Row> rows;
-  std::vector<double> success, spl, path, time, collisions, compute;
-  std::vector<bool> has_path, has_time, all;
+  std::vector<double> success, spl, path, time, collisions, compute, offnav, barn_score;
+  std::vector<bool> has_path, has_time, has_barn, all;
   std::vector<size_t> starts;
   std::string scenario;
   for (const SummaryRow& s : report.summary) {
@@ -181,12 +210,21 @@ std::string LongTable(const Report& report, TableFormat format) {
                     {s.successes > 0 ? Fixed(s.time_to_goal_s, 1) : "-"},
                     {std::to_string(s.collisions)},
                     {Fixed(s.compute_p50_ms, 3) + " / " + Fixed(s.compute_p95_ms, 3)}});
+    if (terrain) {
+      rows.back().push_back({Fixed(s.nonnavigable_m, 2)});
+    }
+    if (barn) {
+      rows.back().push_back({s.barn_score ? Fixed(*s.barn_score, 3) : "-"});
+    }
     success.push_back(s.success_rate);
     spl.push_back(s.spl);
     path.push_back(s.path_length_common_m);
     time.push_back(s.time_to_goal_s);
     collisions.push_back(s.collisions);
     compute.push_back(s.compute_p50_ms);
+    offnav.push_back(s.nonnavigable_m);
+    barn_score.push_back(s.barn_score.value_or(0.0));
+    has_barn.push_back(s.barn_score.has_value());
     has_path.push_back(s.n_common > 0);
     has_time.push_back(s.successes > 0);
     all.push_back(true);
@@ -200,6 +238,12 @@ std::string LongTable(const Report& report, TableFormat format) {
     MarkBest(&rows, time, b, e, 6, false, has_time);
     MarkBest(&rows, collisions, b, e, 7, false, all);
     MarkBest(&rows, compute, b, e, 8, false, all);
+    if (terrain) {
+      MarkBest(&rows, offnav, b, e, 9, false, all);
+    }
+    if (barn) {
+      MarkBest(&rows, barn_score, b, e, terrain ? 10 : 9, true, has_barn);
+    }
   }
   starts.pop_back();
   return Render(header, rows, format, numeric, starts);

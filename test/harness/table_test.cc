@@ -65,5 +65,36 @@ TEST(Table, WideLayoutAndSideBySideReports) {
   EXPECT_NE(table.find("s1,b@new,4,"), std::string::npos) << table;
 }
 
+TEST(Table, OffNavigableAndBarnColumnsWhenTheReportHasThem) {
+  Report report = ReadReport(kData + "hand_report.json");
+  // Without terrain regions or BARN scores, neither column.
+  const std::string plain = FormatTables(report, TableFormat::kMarkdown);
+  EXPECT_EQ(plain.find("Off-nav m"), std::string::npos);
+  EXPECT_EQ(plain.find("BARN score"), std::string::npos);
+  // a drives 0.4, 0, 0, 0.2 m off the navigable set (mean 0.15), b 1.0 m
+  // in one episode (mean 0.25); BARN scores a: 0.5, 0.3, 0, 0.2 (mean
+  // 0.25), b: 0.1 each.
+  const double off_a[] = {0.4, 0.0, 0.0, 0.2};
+  const double barn_a[] = {0.5, 0.3, 0.0, 0.2};
+  for (EpisodeResult& e : report.episodes) {
+    if (e.planner == "a") {
+      e.nonnavigable_m = off_a[e.pair];
+      e.extra["barn_score"] = barn_a[e.pair];
+    } else {
+      e.nonnavigable_m = e.pair == 1 ? 1.0 : 0.0;
+      e.extra["barn_score"] = 0.1;
+    }
+  }
+  report.context["scenarios"]["s1"]["regions"] = nlohmann::json::array(
+      {{{"class", "road"}, {"polygon", {{0, 0}, {1, 0}, {1, 1}}}}});
+  Summarize(&report);
+  const std::string table = FormatTables(report, TableFormat::kMarkdown);
+  EXPECT_NE(table.find("| Compute p50/p95 ms | Off-nav m | BARN score |"), std::string::npos)
+      << table;
+  // Fewer metres off is best, a higher BARN score is best.
+  EXPECT_NE(table.find("| **0.15** | **0.250** |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 0.25 | 0.100 |"), std::string::npos) << table;
+}
+
 }  // namespace
 }  // namespace povbench
