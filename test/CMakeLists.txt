@@ -40,7 +40,7 @@ if(POVBENCH_BUILD_TESTS)
   target_link_options(povbench-povnav-ubsan PRIVATE
     -fsanitize=undefined,float-divide-by-zero)
   target_link_libraries(povbench-povnav-ubsan PRIVATE povbench_common
-    opencv_core Eigen3::Eigen GTest::gtest GTest::gtest_main)
+    opencv_core opencv_imgproc Eigen3::Eigen GTest::gtest GTest::gtest_main)
   set_target_properties(povbench-povnav-ubsan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   add_test(NAME PovNavStagesUnderUbsan COMMAND povbench-povnav-ubsan)
 

@@ -25,6 +25,10 @@ dwa::DwaConfig IdwaDefaults() {
 
 std::vector<ParamSpec> IdwaPlanner::Params() {
   std::vector<ParamSpec> params = dwa::DwaParams(IdwaDefaults());
+  params.push_back(ParamSpec::Integer("mask_median", 0, 0, 7,
+                         "px radius of a median filter on the mask before "
+                         "the horizon, against specks of mis-segmentation "
+                         "(0: off, as published)"));
   params.push_back(ParamSpec::Number(
       "memory", 10.0, 0.0, 60.0,
       "s obstacle points that left the view are remembered (0: only what "
@@ -35,7 +39,8 @@ std::vector<ParamSpec> IdwaPlanner::Params() {
 IdwaPlanner::IdwaPlanner(const ParamValues& params, const PlannerContext& context)
     : context_(context),
       config_(dwa::DwaConfigFrom(params)),
-      memory_(params.Number("memory"), kMemoryRange) {}
+      memory_(params.Number("memory"), kMemoryRange),
+      mask_filter_(static_cast<int>(params.Integer("mask_median"))) {}
 
 PlannerNeeds IdwaPlanner::needs() const {
   PlannerNeeds n;
@@ -48,7 +53,7 @@ Action IdwaPlanner::Act(const Observation& o, PlannerTrace* trace) {
   if (o.mask.empty() || o.depth.empty()) {
     throw std::runtime_error("i-DWA needs the mask and the depth image");
   }
-  VisualHorizon(o.mask, &psi_);
+  VisualHorizon(mask_filter_.Apply(o.mask), &psi_);
   std::vector<Eigen::Vector2d> points =
       idwa::ImageObstaclePoints(psi_, o.depth, context_.camera);
   memory_.Update(o.v, o.omega, o.dt, points, context_.camera);

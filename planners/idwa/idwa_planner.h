@@ -5,6 +5,7 @@
 #include "planners/dwa/dwa_core.h"
 #include "planners/motion/point_memory.h"
 #include "planners/planner.h"
+#include "planners/vision/mask_filter.h"
 
 namespace povbench {
 
@@ -26,6 +27,7 @@ class IdwaPlanner : public Planner {
   // Remembered points within this range: what the robot turns past.
   static constexpr double kMemoryRange = 2.0;
   motion::PointMemory memory_;
+  MaskFilter mask_filter_;
   std::vector<int> psi_;
 };
 

@@ -33,6 +33,10 @@ std::vector<ParamSpec> PovNavPlanner::Params() {
                         "is now / diagonal (0: the paper's memoryless HOG)"),
       ParamSpec::Number("footprint_margin", 0.30, 0.0, 2.0,
                         "m added to each side of the footprint width"),
+      ParamSpec::Integer("mask_median", 0, 0, 7,
+                         "px radius of a median filter on the mask before "
+                         "the horizon, against specks of mis-segmentation "
+                         "(0: off, as published)"),
       ParamSpec::Integer("max_shift", 3, 1, 100,
                          "visual path: most columns it may shift per row"),
       ParamSpec::Number("lookahead", 1.5, 0.3, 50.0,
@@ -135,6 +139,7 @@ PovNavPlanner::PovNavPlanner(const ParamValues& params,
       behind_hysteresis_(params.Number("behind_hysteresis")),
       safety_(params.Boolean("safety")),
       final_approach_m_(params.Number("final_approach")),
+      mask_filter_(static_cast<int>(params.Integer("mask_median"))),
       memory_(params.Number("safety_memory"), kMemoryRange),
       servo_(Gains(params, context, frame_)),
       min_hog_distance_(
@@ -330,7 +335,7 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
     return {0.0, 0.0};
   }
   // 1. Visual horizon and navigability image.
-  VisualHorizon(o.mask, &psi_);
+  VisualHorizon(mask_filter_.Apply(o.mask), &psi_);
   // 2. POG.
   const Pog pog = PeripheralOpticGoal(theta, frame_);
   // 6a. Proximity.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planners/planner.h"
+#include "planners/vision/mask_filter.h"
 #include "planners/povnav/free_space.h"
 #include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"
@@ -70,6 +71,7 @@ class PovNavPlanner : public Planner {
   double behind_hysteresis_;
   bool safety_;
   double final_approach_m_;
+  MaskFilter mask_filter_;
   povnav::GovernorConfig governor_;
   // Horizon points farther than this cannot be reached within the
   // governor's horizon.
