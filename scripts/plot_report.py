@@ -27,9 +27,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
-# Okabe-Ito, colour-blind safe, in the order the C++ maps use.
+# Okabe-Ito, colour-blind safe, in the order the C++ maps use; then Tol's
+# muted colours for the ninth variant on.
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9",
-           "#F0E442", "#000000"]
+           "#F0E442", "#000000", "#999999", "#882255", "#44AA99", "#332288"]
 CLASS_COLOURS = {
     "tree": "#643c19", "rock": "#554b6e", "wall": "#c82828", "pole": "#7a6a10",
     "person": "#f01eb4", "cart": "#ff8c00", "car": "#1e28c8", "building": "#be503c",
@@ -75,10 +76,39 @@ def summary_rows(report):
     return {(r["scenario"], r["planner"]): r for r in report["summary"]}
 
 
+def success_by_variant(report, out, planners, rows):
+    """Many variants (an ablation, a sweep): one row each, pooled over the
+    environments, with its interval; bars per environment would be a wall."""
+    fig, ax = plt.subplots(figsize=(3.5, 0.5 + 0.2 * len(planners)))
+    ys = list(range(len(planners)))[::-1]
+    n = set()
+    for y, p in zip(ys, planners):
+        r = rows.get(("all", p)) or next(
+            (v for (s, q), v in rows.items() if q == p), None)
+        if r is None:
+            continue
+        n.add(r["n"])
+        lo, hi = r["success_ci95"]
+        ax.errorbar([r["success_rate"]], [y], xerr=[[r["success_rate"] - lo], [hi - r["success_rate"]]],
+                    fmt="o", color=PALETTE[0], markersize=3, capsize=2, elinewidth=0.8)
+        ax.annotate(f"{r['success_rate']:.2f}", (r["success_rate"], y), xytext=(0, 4),
+                    textcoords="offset points", ha="center", fontsize=6)
+    ax.set_yticks(ys)
+    ax.set_yticklabels(planners)
+    ax.set_xlim(-0.02, 1.05)
+    ax.set_xlabel("success rate (all environments)")
+    ax.grid(axis="x", linewidth=0.3, alpha=0.5)
+    ax.set_title(f"Success rate, Wilson 95% intervals (n = {'/'.join(map(str, sorted(n)))} per variant)")
+    save(fig, out, "success_rate")
+
+
 def success_rate(report, out):
     scenarios = [s for s in order(report, "scenarios")]
     planners = order(report, "planners")
     rows = summary_rows(report)
+    if len(planners) > 4:
+        success_by_variant(report, out, planners, rows)
+        return
     fig, ax = plt.subplots(figsize=(3.5, 2.2))
     width = 0.8 / max(1, len(planners))
     for i, p in enumerate(planners):
@@ -133,7 +163,7 @@ def path_length(report, out, scenario):
     ax.set_xlabel("path length (m)")
     ax.set_title(f"Path length per navigation task, {scenario} (pairs all completed)")
     ax.legend(loc="lower left", bbox_to_anchor=(0, 1.02 + 0.6 / len(tasks)),
-              ncol=len(planners) + 1, frameon=False)
+              ncol=min(len(planners) + 1, 4), frameon=False)
     save(fig, out, f"path_length_{scenario}")
 
 
@@ -161,7 +191,7 @@ def compute_time(report, out):
     cpu = report.get("context", {}).get("cpu", "")
     ax.set_title("Compute time per action: episode means,\n"
                  f"median and 5-95 % ({cpu[:40]})")
-    ax.legend(ncol=len(planners), frameon=False, loc="upper left",
+    ax.legend(ncol=min(len(planners), 4), frameon=False, loc="upper left",
               bbox_to_anchor=(0, -0.22))
     save(fig, out, "compute_time")
 
@@ -229,7 +259,7 @@ def main():
     parser.add_argument("--tasks", default="env3,env5",
                         help="environments for the path-length figures")
     parser.add_argument("--maps", default="env3,env5",
-                        help="environments for the trajectory maps")
+                        help="environments for the trajectory maps ('all': every one)")
     args = parser.parse_args()
     with open(args.report) as f:
         report = json.load(f)
@@ -244,7 +274,8 @@ def main():
     for s in args.tasks.split(","):
         if s in scenarios:
             path_length(report, out, s)
-    for s in args.maps.split(","):
+    maps = scenarios if args.maps == "all" else args.maps.split(",")
+    for s in maps:
         if s in scenarios:
             trajectories(report, out, s)
 
