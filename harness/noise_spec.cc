@@ -4,21 +4,12 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "world/scenario.h"
 #include "world/semantic_classes.h"
 
 namespace povbench {
 
 namespace {
-
-uint8_t ReadClass(const JsonNode& node) {
-  const std::string name = node.String();
-  const auto id = FindClassId(name);
-  if (!id) {
-    node.Fail("unknown class \"" + name + "\" (known: " + KnownClassNames() +
-              ")");
-  }
-  return *id;
-}
 
 double ReadProbability(const JsonNode& node) {
   const double x = node.Number();
@@ -99,15 +90,15 @@ SegmentationSpec ParseSegmentation(const JsonNode& node) {
     spec.blob_radius_max = r.y();
   }
   if (node.Has("false_class")) {
-    spec.false_class = ReadClass(node.At("false_class"));
+    spec.false_class = ReadClassId(node.At("false_class"));
   }
   if (node.Has("confusion")) {
     std::array<double, 256> sum{};
     for (const JsonNode& e : node.At("confusion").Elements()) {
       e.ExpectOnlyKeys({"from", "to", "rate"});
       ClassConfusion c;
-      c.from = ReadClass(e.At("from"));
-      c.to = ReadClass(e.At("to"));
+      c.from = ReadClassId(e.At("from"));
+      c.to = ReadClassId(e.At("to"));
       if (c.to == c.from) {
         e.At("to").Fail("is the same class as \"from\"");
       }

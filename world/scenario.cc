@@ -89,9 +89,7 @@ nlohmann::json ApplyOverrides(nlohmann::json document,
   return document;
 }
 
-namespace {
-
-uint8_t ReadClass(const JsonNode& node) {
+uint8_t ReadClassId(const JsonNode& node) {
   const std::string name = node.String();
   const auto id = FindClassId(name);
   if (!id) {
@@ -100,6 +98,8 @@ uint8_t ReadClass(const JsonNode& node) {
   }
   return *id;
 }
+
+namespace {
 
 double Positive(const JsonNode& node) {
   const double x = node.Number();
@@ -204,7 +204,7 @@ Obstacle ReadObstacle(const JsonNode& node, const Scenario& s) {
                           "\" (known: circle, box, polygon)");
   }
   o.height = Positive(node.At("height"));
-  o.class_id = ReadClass(node.At("class"));
+  o.class_id = ReadClassId(node.At("class"));
   ExpectInsideArena(s, node, ExtentPoints(o), "the obstacle");
   if (node.Has("motion")) {
     o.motion = ReadMotion(node.At("motion"), s);
@@ -214,7 +214,7 @@ Obstacle ReadObstacle(const JsonNode& node, const Scenario& s) {
 
 GeneratedClass ReadGeneratedClass(const JsonNode& node) {
   GeneratedClass c;
-  c.class_id = ReadClass(node.At("class"));
+  c.class_id = ReadClassId(node.At("class"));
   const std::string shape = node.StringOr("shape", "circle");
   if (shape == "circle") {
     c.shape = ShapeKind::kCircle;
@@ -463,13 +463,13 @@ Scenario ParseScenario(const nlohmann::json& document,
     const JsonNode ground = root.At("ground");
     ground.ExpectOnlyKeys({"class", "regions"});
     if (ground.Has("class")) {
-      s.ground_class = ReadClass(ground.At("class"));
+      s.ground_class = ReadClassId(ground.At("class"));
     }
     if (ground.Has("regions")) {
       for (const JsonNode& r : ground.At("regions").Elements()) {
         r.ExpectOnlyKeys({"class", "polygon", "name"});
         TerrainRegion region;
-        region.class_id = ReadClass(r.At("class"));
+        region.class_id = ReadClassId(r.At("class"));
         region.polygon = ReadSimplePolygon(r.At("polygon"));
         ExpectInsideArena(s, r.At("polygon"), region.polygon, "the region");
         s.regions.push_back(std::move(region));
@@ -480,7 +480,7 @@ Scenario ParseScenario(const nlohmann::json& document,
   if (root.Has("navigable")) {
     const JsonNode navigable = root.At("navigable");
     for (const JsonNode& n : navigable.Elements()) {
-      const uint8_t id = ReadClass(n);
+      const uint8_t id = ReadClassId(n);
       if (id == kSkyClass) {
         n.Fail("sky can never be navigable");
       }

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "common/json_node.h"
 #include "world/camera_model.h"
 #include "world/geometry.h"
 #include "world/semantic_classes.h"
@@ -95,6 +96,9 @@ struct BarnSpec {
 // speed) and AT the episode's time, s.
 inline constexpr double kBarnTopSpeed = 2.0;  // m/s, the Jackal's.
 double BarnScore(double reference_length_m, bool success, double time_s);
+
+// A class name at `node` as its id; an unknown name fails naming the known.
+uint8_t ReadClassId(const JsonNode& node);
 
 struct StartGoal {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  // x, y, yaw.
