@@ -51,11 +51,17 @@ def main():
         yerr = [[p[1] - p[2] for p in pts], [p[3] - p[1] for p in pts]]
         ax.errorbar(xs, ys, yerr=yerr, marker="o", markersize=3, capsize=2,
                     color=PALETTE[i % len(PALETTE)], label=planner, linewidth=1)
+    # Strengths span 0.1 to 4 and 0 is the perfect model: linear near 0,
+    # logarithmic beyond.
+    ax.set_xscale("symlog", linthresh=0.1, linscale=0.5)
+    xs_all = sorted({p[0] for pts in points.values() for p in pts})
+    ax.set_xticks(xs_all)
+    ax.set_xticklabels([f"{x:g}" for x in xs_all])
     ax.set_xlabel("segmentation noise strength (1 = robustness.json's model)")
     ax.set_ylabel("success rate")
     ax.set_ylim(-0.02, 1.05)
     ax.set_title(f"Success under segmentation noise, env1/3/5 (n = {'/'.join(map(str, sorted(n)))} per point)")
-    ax.legend(frameon=False)
+    ax.legend(frameon=False, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     os.makedirs(args.out, exist_ok=True)
     save(fig, args.out, "robustness")
 
