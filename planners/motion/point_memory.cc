@@ -9,6 +9,10 @@
 
 namespace povbench::motion {
 
+namespace {
+constexpr double kEdge = 0.5;  // px
+}  // namespace
+
 using Eigen::Vector2d;
 
 Vector2d CarryPoint(const Vector2d& p, double v, double omega, double dt) {
@@ -23,37 +27,48 @@ Vector2d CarryPoint(const Vector2d& p, double v, double omega, double dt) {
 void PointMemory::Update(double v, double omega, double dt,
                          const std::vector<Vector2d>& seen,
                          const CameraModel& camera) {
-  std::vector<Remembered> kept;
-  kept.reserve(points_.size() + seen.size());
-  for (const Remembered& r : points_) {
-    Remembered next{CarryPoint(r.p, v, omega, dt), r.age + dt};
+  // Last tick's points, carried; newest first, so that thinning keeps the
+  // newest point of a cell.
+  std::vector<Remembered> carried;
+  carried.reserve(points_.size());
+  // The same motion for every point: the arc's end pose once.
+  const FootprintPose end = ArcPose(v, omega, dt);
+  const double c = std::cos(end.yaw), s = std::sin(end.yaw);
+  for (auto it = points_.rbegin(); it != points_.rend(); ++it) {
+    const Vector2d d = it->p - Vector2d(end.x, end.y);
+    Remembered next{{c * d.x() + s * d.y(), -s * d.x() + c * d.y()}, it->age + dt};
     if (next.age > lifetime_ || next.p.norm() > range_) {
       continue;
     }
-    // Ground the camera now sees is described by this frame alone.
+    // Ground the camera now sees is described by this frame alone. The
+    // image's edges count as in view (half a pixel beyond them), or the
+    // horizon's points on the bottom edge would be remembered every tick.
     const auto pixel = camera.ProjectGround(next.p);
-    if (pixel && pixel->x() >= 0.0 && pixel->x() < camera.width() &&
-        pixel->y() >= 0.0 && pixel->y() < camera.height()) {
+    if (pixel && pixel->x() >= -kEdge && pixel->x() <= camera.width() + kEdge &&
+        pixel->y() >= -kEdge && pixel->y() <= camera.height() + kEdge) {
       continue;
     }
-    kept.push_back(next);
+    carried.push_back(next);
   }
-  for (const Vector2d& p : seen) {
-    if (p.norm() <= range_) {
-      kept.push_back({p, 0.0});
+  // One remembered point per kCell square (2 cm: the margins are a few cm)
+  // is enough for a clearance test and keeps the memory from growing with
+  // the image width: adjacent columns of a near obstacle are millimetres
+  // apart. Only points that left the view are thinned; this frame's points
+  // mostly stay in view and are dropped next tick, so thinning them too
+  // would be wasted work.
+  cells_.clear();
+  points_.clear();
+  for (const Remembered& r : carried) {
+    const int64_t cx = static_cast<int64_t>(std::floor(r.p.x() / kCell));
+    const int64_t cy = static_cast<int64_t>(std::floor(r.p.y() / kCell));
+    if (cells_.insert((cx << 32) ^ (cy & 0xffffffff)).second) {
+      points_.push_back(r);
     }
   }
-  // One point per kCell square (2 cm: the margins are a few cm) is enough for a
-  // clearance test and keeps the memory from growing with the image width:
-  // adjacent columns of a near obstacle are millimetres apart. The newest point
-  // of a cell wins.
-  std::unordered_set<int64_t> cells;
-  points_.clear();
-  for (auto it = kept.rbegin(); it != kept.rend(); ++it) {
-    const int64_t cx = static_cast<int64_t>(std::floor(it->p.x() / kCell));
-    const int64_t cy = static_cast<int64_t>(std::floor(it->p.y() / kCell));
-    if (cells.insert((cx << 32) ^ (cy & 0xffffffff)).second) {
-      points_.push_back(*it);
+  std::reverse(points_.begin(), points_.end());  // Oldest first again.
+  for (const Vector2d& p : seen) {
+    if (p.norm() <= range_) {
+      points_.push_back({p, 0.0});
     }
   }
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <unordered_set>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,7 +44,8 @@ class PointMemory {
   static constexpr double kCell = 0.02;  // m
   double lifetime_;
   double range_;
-  std::vector<Remembered> points_;
+  std::vector<Remembered> points_;  // Oldest first.
+  std::unordered_set<int64_t> cells_;  // Scratch for the thinning.
 };
 
 // A body-frame point after the body moved for `dt` at (v, omega): the

@@ -19,7 +19,8 @@ const RecordedFrames& Frames() {
   return frames;
 }
 
-void PlannerAct(benchmark::State& state, const std::string& type) {
+void PlannerAct(benchmark::State& state, const std::string& type,
+                const nlohmann::json& params) {
   const RecordedFrames& rec = Frames();
   const PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   const PlannerInfo& info = registry.Get(type, "bench", "type");
@@ -28,7 +29,7 @@ void PlannerAct(benchmark::State& state, const std::string& type) {
   // previous tick.
   std::vector<std::unique_ptr<Planner>> planners;
   for (size_t i = 0; i < rec.frames.size(); ++i) {
-    planners.push_back(info.create(ResolveParams(info.params, {}, "bench", "params"), context));
+    planners.push_back(info.create(ResolveParams(info.params, params, "bench", "params"), context));
   }
   size_t i = 0;
   for (auto _ : state) {
@@ -86,9 +87,20 @@ void StagePareto(benchmark::State& state) {
 }
 
 const bool kRegistered = [] {
-  benchmark::RegisterBenchmark("BM_PovNavAct/640x480", PlannerAct, std::string("povnav"))
+  const nlohmann::json defaults = nlohmann::json::object();
+  benchmark::RegisterBenchmark("BM_PovNavAct/640x480", PlannerAct, std::string("povnav"),
+                               defaults)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("BM_IdwaAct/640x480", PlannerAct, std::string("idwa"))
+  benchmark::RegisterBenchmark("BM_IdwaAct/640x480", PlannerAct, std::string("idwa"),
+                               defaults)
+      ->Unit(benchmark::kMicrosecond);
+  // What the out-of-view memory and the mask filter cost.
+  benchmark::RegisterBenchmark("BM_PovNavAct/640x480/no_memory", PlannerAct,
+                               std::string("povnav"),
+                               nlohmann::json{{"safety_memory", 0}})
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_PovNavAct/640x480/mask_median_2", PlannerAct,
+                               std::string("povnav"), nlohmann::json{{"mask_median", 2}})
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_PovNavStage/horizon", StageHorizon)
       ->Unit(benchmark::kMicrosecond);
