@@ -34,8 +34,8 @@ std::vector<ReferenceObstacle> ReferenceObstacles(const World& world,
 // Why an action is refused, or nullopt.
 std::optional<std::string> CheckAction(const Action& a, const RobotLimits& r) {
   if (!std::isfinite(a.v) || !std::isfinite(a.omega)) {
-    return "the planner returned a non-finite action (v=" + std::to_string(a.v) +
-           ", omega=" + std::to_string(a.omega) + ")";
+    return "the planner returned a non-finite action (v=" +
+           std::to_string(a.v) + ", omega=" + std::to_string(a.omega) + ")";
   }
   constexpr double kSlack = 1e-9;
   if (std::abs(a.v) > r.v_max + kSlack) {
@@ -56,7 +56,8 @@ double JerkRms(const std::vector<double>& series, double dt) {
   }
   double sum = 0.0;
   for (size_t i = 2; i < series.size(); ++i) {
-    const double j = (series[i] - 2.0 * series[i - 1] + series[i - 2]) / (dt * dt * dt);
+    const double j =
+        (series[i] - 2.0 * series[i - 1] + series[i - 2]) / (dt * dt * dt);
     sum += j * j;
   }
   return std::sqrt(sum / (series.size() - 2));
@@ -116,7 +117,8 @@ EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
   };
 
   while (!done) {
-    if (setup.cancel != nullptr && setup.cancel->load(std::memory_order_relaxed)) {
+    if (setup.cancel != nullptr &&
+        setup.cancel->load(std::memory_order_relaxed)) {
       finish(Outcome::kTimeout, "cancelled");
       break;
     }
@@ -166,7 +168,8 @@ EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
                std::string("the planner threw: ") + e.what());
         break;
       } catch (...) {
-        finish(Outcome::kPlannerError, "the planner threw a non-standard exception");
+        finish(Outcome::kPlannerError,
+               "the planner threw a non-standard exception");
         break;
       }
       ++result.actions;
@@ -206,17 +209,17 @@ EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
       // the last stuck_window seconds.
       progress.emplace_back(world.time(), best_distance);
       const double window = scenario.episodes.stuck_window;
-      while (progress.size() > 1 && progress[1].first <= world.time() - window) {
+      while (progress.size() > 1 &&
+             progress[1].first <= world.time() - window) {
         progress.pop_front();
       }
       if (world.time() >= window &&
           progress.front().first <= world.time() - window + 1e-9 &&
           progress.front().second - best_distance <
               scenario.episodes.stuck_progress) {
-        finish(Outcome::kStuck, "less than " +
-                                    std::to_string(scenario.episodes.stuck_progress) +
-                                    " m of progress in " +
-                                    std::to_string(window) + " s");
+        finish(Outcome::kStuck,
+               "less than " + std::to_string(scenario.episodes.stuck_progress) +
+                   " m of progress in " + std::to_string(window) + " s");
       }
     }
   }

@@ -63,7 +63,10 @@ double NumberOr(const nlohmann::json& j, const char* key, double fallback) {
 }
 
 nlohmann::json StatsJson(const ComputeStats& s) {
-  return {{"mean", s.mean}, {"p50", s.p50}, {"p95", s.p95}, {"max", s.max},
+  return {{"mean", s.mean},
+          {"p50", s.p50},
+          {"p95", s.p95},
+          {"max", s.max},
           {"n", s.n}};
 }
 
@@ -94,7 +97,8 @@ void ReadHistogram(const nlohmann::json& j, const char* key, TimeHistogram* h) {
   }
   for (auto it = j[key].begin(); it != j[key].end(); ++it) {
     if (!it.value().is_number_integer()) {
-      throw std::invalid_argument(std::string(key) + " counts must be integers");
+      throw std::invalid_argument(std::string(key) +
+                                  " counts must be integers");
     }
     h->bins[std::stoi(it.key())] = it.value().get<int>();
   }
@@ -199,7 +203,8 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   EpisodeResult r;
   for (const char* key : {"scenario", "planner", "outcome"}) {
     if (!j.contains(key) || !j[key].is_string()) {
-      throw std::invalid_argument(std::string("missing string \"") + key + "\"");
+      throw std::invalid_argument(std::string("missing string \"") + key +
+                                  "\"");
     }
   }
   if (!j.contains("pair") || !j["pair"].is_number_integer()) {
@@ -214,35 +219,53 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   r.path_length_m = NumberOr(j, "path_length_m", 0.0);
   r.optimal_length_m = NumberOr(j, "optimal_length_m", 0.0);
   r.spl = NumberOr(j, "spl", 0.0);
-  r.min_clearance_m = NumberOr(j, "min_clearance_m",
-                               std::numeric_limits<double>::infinity());
+  r.min_clearance_m =
+      NumberOr(j, "min_clearance_m", std::numeric_limits<double>::infinity());
   r.collisions = static_cast<int>(NumberOr(j, "collisions", 0.0));
   r.nonnavigable_m = NumberOr(j, "nonnavigable_m", 0.0);
   r.jerk_rms = NumberOr(j, "jerk_rms", 0.0);
   r.angular_jerk_rms = NumberOr(j, "angular_jerk_rms", 0.0);
   r.final_distance_m = NumberOr(j, "final_distance_m", 0.0);
   r.actions = static_cast<int>(NumberOr(j, "actions", 0.0));
-  if (j.contains("compute_ms")) r.compute_ms = StatsFromJson(j["compute_ms"]);
-  if (j.contains("compute_cpu_ms")) r.compute_cpu_ms = StatsFromJson(j["compute_cpu_ms"]);
+  if (j.contains("compute_ms"))
+    r.compute_ms = StatsFromJson(j["compute_ms"]);
+  if (j.contains("compute_cpu_ms"))
+    r.compute_cpu_ms = StatsFromJson(j["compute_cpu_ms"]);
   ReadHistogram(j, "compute_hist", &r.compute_hist);
   // Absent from reports older than the CPU-time gate: left empty.
   ReadHistogram(j, "compute_cpu_hist", &r.compute_cpu_hist);
   if (j.contains("trajectory") && j["trajectory"].is_array()) {
     for (const auto& s : j["trajectory"]) {
       if (!s.is_array() || s.size() < 6) {
-        throw std::invalid_argument("a trajectory sample is [t, x, y, yaw, v, omega]");
+        throw std::invalid_argument(
+            "a trajectory sample is [t, x, y, yaw, v, omega]");
       }
       r.trajectory.push_back({s[0].get<double>(), s[1].get<double>(),
                               s[2].get<double>(), s[3].get<double>(),
                               s[4].get<double>(), s[5].get<double>()});
     }
   }
-  static const char* kKnown[] = {
-      "scenario", "pair", "planner", "outcome", "reason", "time_s",
-      "path_length_m", "optimal_length_m", "spl", "min_clearance_m",
-      "collisions", "nonnavigable_m", "jerk_rms", "angular_jerk_rms",
-      "final_distance_m", "actions", "compute_ms", "compute_cpu_ms",
-      "compute_hist", "compute_cpu_hist", "trajectory"};
+  static const char* kKnown[] = {"scenario",
+                                 "pair",
+                                 "planner",
+                                 "outcome",
+                                 "reason",
+                                 "time_s",
+                                 "path_length_m",
+                                 "optimal_length_m",
+                                 "spl",
+                                 "min_clearance_m",
+                                 "collisions",
+                                 "nonnavigable_m",
+                                 "jerk_rms",
+                                 "angular_jerk_rms",
+                                 "final_distance_m",
+                                 "actions",
+                                 "compute_ms",
+                                 "compute_cpu_ms",
+                                 "compute_hist",
+                                 "compute_cpu_hist",
+                                 "trajectory"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::find(std::begin(kKnown), std::end(kKnown), it.key()) ==
         std::end(kKnown)) {

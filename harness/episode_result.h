@@ -62,9 +62,9 @@ struct EpisodeResult {
   double angular_jerk_rms = 0.0;
   double final_distance_m = 0.0;  // To the goal.
   int actions = 0;
-  ComputeStats compute_ms;      // Wall time around the planner call.
-  ComputeStats compute_cpu_ms;  // Thread CPU time around it.
-  TimeHistogram compute_hist;   // Of compute_ms, for pooled percentiles.
+  ComputeStats compute_ms;         // Wall time around the planner call.
+  ComputeStats compute_cpu_ms;     // Thread CPU time around it.
+  TimeHistogram compute_hist;      // Of compute_ms, for pooled percentiles.
   TimeHistogram compute_cpu_hist;  // Of compute_cpu_ms, likewise.
   std::vector<TrajectorySample> trajectory;  // Optional, at control ticks.
   nlohmann::json extra = nlohmann::json::object();  // Study-specific keys.

@@ -20,7 +20,8 @@ GateRules ReadGateRules(const std::string& file) {
   r.success_drop = root.NumberOr("success_drop", r.success_drop);
   r.mcnemar_alpha = root.NumberOr("mcnemar_alpha", r.mcnemar_alpha);
   r.spl_drop = root.NumberOr("spl_drop", r.spl_drop);
-  r.collisions_increase = root.IntOr("collisions_increase", r.collisions_increase);
+  r.collisions_increase =
+      root.IntOr("collisions_increase", r.collisions_increase);
   r.compute_p95_ratio = root.NumberOr("compute_p95_ratio", r.compute_p95_ratio);
   r.compute_floor_ms = root.NumberOr("compute_floor_ms", r.compute_floor_ms);
   if (root.Has("compute_clock")) {
@@ -93,31 +94,35 @@ GateResult Gate(const Report& baseline, const Report& current,
     };
     if (rules.success_drop >= 0.0) {
       const double floor = was.success_rate - rules.success_drop;
-      check("success rate", Fixed(was.success_rate, 3), Fixed(now.success_rate, 3),
-            ">= " + Fixed(floor, 3), now.success_rate >= floor - 1e-12);
+      check("success rate", Fixed(was.success_rate, 3),
+            Fixed(now.success_rate, 3), ">= " + Fixed(floor, 3),
+            now.success_rate >= floor - 1e-12);
     }
     if (rules.mcnemar_alpha >= 0.0) {
-      const auto [lost, gained] = PairedChange(baseline, current, now.scenario, now.planner);
+      const auto [lost, gained] =
+          PairedChange(baseline, current, now.scenario, now.planner);
       const double p = McNemarExactP(lost, gained);
       const bool significant_drop = lost > gained && p < rules.mcnemar_alpha;
       check("paired drop (McNemar)", "-",
-            std::to_string(lost) + " lost / " + std::to_string(gained) + " gained, p = " +
-                Fixed(p, 3),
+            std::to_string(lost) + " lost / " + std::to_string(gained) +
+                " gained, p = " + Fixed(p, 3),
             "not p < " + Fixed(rules.mcnemar_alpha, 3), !significant_drop);
     }
     if (rules.spl_drop >= 0.0) {
       const double floor = was.spl - rules.spl_drop;
-      check("SPL", Fixed(was.spl, 3), Fixed(now.spl, 3), ">= " + Fixed(floor, 3),
-            now.spl >= floor - 1e-12);
+      check("SPL", Fixed(was.spl, 3), Fixed(now.spl, 3),
+            ">= " + Fixed(floor, 3), now.spl >= floor - 1e-12);
     }
     if (rules.collisions_increase >= 0) {
       const int ceiling = was.collisions + rules.collisions_increase;
-      check("collisions", std::to_string(was.collisions), std::to_string(now.collisions),
-            "<= " + std::to_string(ceiling), now.collisions <= ceiling);
+      check("collisions", std::to_string(was.collisions),
+            std::to_string(now.collisions), "<= " + std::to_string(ceiling),
+            now.collisions <= ceiling);
     }
     if (rules.compute_p95_ratio >= 0.0) {
       // A report from before CPU times were kept has none: use wall time.
-      const bool cpu = rules.compute_clock == "cpu" && was.compute_cpu_p95_ms > 0.0 &&
+      const bool cpu = rules.compute_clock == "cpu" &&
+                       was.compute_cpu_p95_ms > 0.0 &&
                        now.compute_cpu_p95_ms > 0.0;
       const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
       const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
@@ -138,16 +143,18 @@ GateResult Gate(const Report& baseline, const Report& current,
 std::string FormatGate(const GateResult& result) {
   std::vector<GateCheck> checks = result.checks;
   std::stable_sort(checks.begin(), checks.end(),
-                   [](const GateCheck& a, const GateCheck& b) { return !a.passed && b.passed; });
+                   [](const GateCheck& a, const GateCheck& b) {
+                     return !a.passed && b.passed;
+                   });
   std::ostringstream out;
   out << "| Result | Scenario | Planner | Rule | Baseline | Now | Limit |\n"
       << "| --- | --- | --- | --- | ---: | ---: | --- |\n";
   int failed = 0;
   for (const GateCheck& c : checks) {
     failed += !c.passed;
-    out << "| " << (c.passed ? "pass" : "**FAIL**") << " | " << c.scenario << " | "
-        << c.planner << " | " << c.rule << " | " << c.baseline << " | " << c.current
-        << " | " << c.limit << " |\n";
+    out << "| " << (c.passed ? "pass" : "**FAIL**") << " | " << c.scenario
+        << " | " << c.planner << " | " << c.rule << " | " << c.baseline << " | "
+        << c.current << " | " << c.limit << " |\n";
   }
   out << "\n"
       << (result.passed ? "gate passed: " : "gate FAILED: ") << failed << " of "

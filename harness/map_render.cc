@@ -22,13 +22,13 @@ cv::Scalar ClassBgr(uint8_t id, double lighten = 0.0) {
 cv::Scalar TrackColour(int i) {
   // Okabe-Ito, BGR.
   static const cv::Scalar kPalette[] = {
-      {178, 114, 0},   // blue
-      {0, 94, 213},    // vermillion
-      {115, 158, 0},   // bluish green
-      {167, 121, 204}, // reddish purple
-      {0, 159, 230},   // orange
-      {233, 180, 86},  // sky blue
-      {66, 228, 240},  // yellow
+      {178, 114, 0},    // blue
+      {0, 94, 213},     // vermillion
+      {115, 158, 0},    // bluish green
+      {167, 121, 204},  // reddish purple
+      {0, 159, 230},    // orange
+      {233, 180, 86},   // sky blue
+      {66, 228, 240},   // yellow
   };
   return kPalette[((i % 7) + 7) % 7];
 }
@@ -43,8 +43,10 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
                   const Eigen::Vector2d& goal,
                   const std::vector<MapTrack>& tracks, const MapStyle& style) {
   const double k = style.pixels_per_metre;
-  const int w = static_cast<int>(std::ceil(s.arena_size.x() * k)) + 2 * style.margin;
-  const int arena_h = static_cast<int>(std::ceil(s.arena_size.y() * k)) + 2 * style.margin;
+  const int w =
+      static_cast<int>(std::ceil(s.arena_size.x() * k)) + 2 * style.margin;
+  const int arena_h =
+      static_cast<int>(std::ceil(s.arena_size.y() * k)) + 2 * style.margin;
   // The legend follows the 5 m scale bar and wraps onto extra lines below
   // when the arena is too narrow for it (a 20 m wide road, three planners).
   constexpr double kFont = 0.45;
@@ -54,8 +56,9 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
   int lx = legend_x0, line = 0;
   for (const MapTrack& t : tracks) {
     int baseline = 0;
-    const int width =
-        40 + cv::getTextSize(t.label, cv::FONT_HERSHEY_SIMPLEX, kFont, 1, &baseline).width;
+    const int width = 40 + cv::getTextSize(t.label, cv::FONT_HERSHEY_SIMPLEX,
+                                           kFont, 1, &baseline)
+                               .width;
     if (lx > style.margin && lx + width > w) {
       lx = style.margin;
       ++line;
@@ -114,13 +117,16 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
     }
     if (!t.poses.empty() && style.show_footprint_at_end) {
       const Eigen::Vector3d& e = t.poses.back();
-      cv::polylines(map, poly(BoxCorners(e.head<2>(), s.robot.footprint, e.z())),
+      cv::polylines(map,
+                    poly(BoxCorners(e.head<2>(), s.robot.footprint, e.z())),
                     true, t.colour, 1, cv::LINE_AA);
       if (t.failed) {
         const cv::Point2d c = px(e.head<2>());
         const int r = 7;
-        cv::line(map, c + cv::Point2d(-r, -r), c + cv::Point2d(r, r), t.colour, 2);
-        cv::line(map, c + cv::Point2d(-r, r), c + cv::Point2d(r, -r), t.colour, 2);
+        cv::line(map, c + cv::Point2d(-r, -r), c + cv::Point2d(r, r), t.colour,
+                 2);
+        cv::line(map, c + cv::Point2d(-r, r), c + cv::Point2d(r, -r), t.colour,
+                 2);
       }
     }
   }
@@ -128,8 +134,8 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
   const cv::Point2d sp = px(start.head<2>());
   cv::circle(map, sp, 7, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
   cv::line(map, sp,
-           px(start.head<2>() + 0.8 * Eigen::Vector2d(std::cos(start.z()),
-                                                      std::sin(start.z()))),
+           px(start.head<2>() +
+              0.8 * Eigen::Vector2d(std::cos(start.z()), std::sin(start.z()))),
            cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
   cv::circle(map, px(goal),
              std::max(3, static_cast<int>(s.episodes.goal_tolerance * k)),
@@ -137,10 +143,11 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
   cv::circle(map, px(goal), 3, cv::Scalar(0, 0, 220), cv::FILLED, cv::LINE_AA);
   // Scale bar (5 m) and legend.
   const cv::Point bar0(style.margin, arena_h - style.margin / 2);
-  const cv::Point bar1(style.margin + static_cast<int>(5 * k), arena_h - style.margin / 2);
+  const cv::Point bar1(style.margin + static_cast<int>(5 * k),
+                       arena_h - style.margin / 2);
   cv::line(map, bar0, bar1, cv::Scalar(0, 0, 0), 2);
-  cv::putText(map, "5 m", bar1 + cv::Point(6, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(map, "5 m", bar1 + cv::Point(6, 5), cv::FONT_HERSHEY_SIMPLEX,
+              0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   for (size_t i = 0; i < tracks.size(); ++i) {
     const int x = legend_at[i].x;
     const int y = bar0.y + legend_at[i].y;

@@ -1,7 +1,5 @@
 #include "harness/report.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -12,6 +10,7 @@
 #include "common/input_error.h"
 #include "common/json_node.h"
 #include "harness/stats.h"
+#include <unistd.h>
 
 namespace povbench {
 
@@ -31,7 +30,8 @@ std::vector<std::string> Order(const Report& report, const char* field,
                                const std::string EpisodeResult::*member) {
   std::vector<std::string> order;
   std::set<std::string> seen;
-  if (report.context.contains("order") && report.context["order"].contains(field)) {
+  if (report.context.contains("order") &&
+      report.context["order"].contains(field)) {
     for (const auto& name : report.context["order"][field]) {
       if (name.is_string() && seen.insert(name.get<std::string>()).second) {
         order.push_back(name.get<std::string>());
@@ -98,7 +98,8 @@ SummaryRow Summarize(const std::string& scenario, const std::string& planner,
     actions += e->compute_ms.n;
     row.compute_max_ms = std::max(row.compute_max_ms, e->compute_ms.max);
   }
-  row.success_rate = row.n > 0 ? static_cast<double>(row.successes) / row.n : 0.0;
+  row.success_rate =
+      row.n > 0 ? static_cast<double>(row.successes) / row.n : 0.0;
   row.success_ci95 = WilsonInterval(row.successes, row.n);
   row.spl = Mean(spl);
   if (!barn_score.empty()) {
@@ -164,16 +165,18 @@ void Summarize(Report* report) {
   auto rank = [](const std::vector<std::string>& order, const std::string& x) {
     return std::find(order.begin(), order.end(), x) - order.begin();
   };
-  std::stable_sort(report->episodes.begin(), report->episodes.end(),
-                   [&](const EpisodeResult& x, const EpisodeResult& y) {
-                     const auto kx = std::make_tuple(rank(scenarios, x.scenario),
-                                                     x.pair, rank(planners, x.planner));
-                     const auto ky = std::make_tuple(rank(scenarios, y.scenario),
-                                                     y.pair, rank(planners, y.planner));
-                     return kx < ky;
-                   });
+  std::stable_sort(
+      report->episodes.begin(), report->episodes.end(),
+      [&](const EpisodeResult& x, const EpisodeResult& y) {
+        const auto kx = std::make_tuple(rank(scenarios, x.scenario), x.pair,
+                                        rank(planners, x.planner));
+        const auto ky = std::make_tuple(rank(scenarios, y.scenario), y.pair,
+                                        rank(planners, y.planner));
+        return kx < ky;
+      });
   // Episodes by (scenario or "all") -> planner -> pair key.
-  std::map<std::string, std::map<std::string, std::map<std::string, const EpisodeResult*>>>
+  std::map<std::string,
+           std::map<std::string, std::map<std::string, const EpisodeResult*>>>
       by;
   for (const EpisodeResult& e : report->episodes) {
     const std::string pair = e.scenario + "\x1f" + std::to_string(e.pair);
@@ -224,9 +227,9 @@ void Summarize(Report* report) {
     for (size_t i = 0; i < planners.size(); ++i) {
       for (size_t j = i + 1; j < planners.size(); ++j) {
         if (per_planner.count(planners[i]) && per_planner.count(planners[j])) {
-          report->comparisons.push_back(Compare(scenario, planners[i], planners[j],
-                                                per_planner[planners[i]],
-                                                per_planner[planners[j]]));
+          report->comparisons.push_back(
+              Compare(scenario, planners[i], planners[j],
+                      per_planner[planners[i]], per_planner[planners[j]]));
         }
       }
     }
@@ -248,30 +251,30 @@ nlohmann::json ToJson(const Report& report) {
     for (const auto& [name, count] : r.outcomes) {
       outcomes[name] = count;
     }
-    summary.push_back({{"scenario", r.scenario},
-                       {"planner", r.planner},
-                       {"n", r.n},
-                       {"successes", r.successes},
-                       {"success_rate", r.success_rate},
-                       {"success_ci95", {r.success_ci95.first, r.success_ci95.second}},
-                       {"spl", r.spl},
-                       {"n_common", r.n_common},
-                       {"path_length_common_m", r.path_length_common_m},
-                       {"optimal_length_common_m", r.optimal_length_common_m},
-                       {"time_to_goal_s", r.time_to_goal_s},
-                       {"collisions", r.collisions},
-                       {"outcomes", outcomes},
-                       {"nonnavigable_m", r.nonnavigable_m},
-                       {"min_clearance_m", r.min_clearance_m},
-                       {"jerk_rms", r.jerk_rms},
-                       {"compute_ms",
-                        {{"mean", r.compute_mean_ms},
-                         {"p50", r.compute_p50_ms},
-                         {"p95", r.compute_p95_ms},
-                         {"max", r.compute_max_ms}}},
-                       {"compute_cpu_ms",
-                        {{"p50", r.compute_cpu_p50_ms},
-                         {"p95", r.compute_cpu_p95_ms}}}});
+    summary.push_back(
+        {{"scenario", r.scenario},
+         {"planner", r.planner},
+         {"n", r.n},
+         {"successes", r.successes},
+         {"success_rate", r.success_rate},
+         {"success_ci95", {r.success_ci95.first, r.success_ci95.second}},
+         {"spl", r.spl},
+         {"n_common", r.n_common},
+         {"path_length_common_m", r.path_length_common_m},
+         {"optimal_length_common_m", r.optimal_length_common_m},
+         {"time_to_goal_s", r.time_to_goal_s},
+         {"collisions", r.collisions},
+         {"outcomes", outcomes},
+         {"nonnavigable_m", r.nonnavigable_m},
+         {"min_clearance_m", r.min_clearance_m},
+         {"jerk_rms", r.jerk_rms},
+         {"compute_ms",
+          {{"mean", r.compute_mean_ms},
+           {"p50", r.compute_p50_ms},
+           {"p95", r.compute_p95_ms},
+           {"max", r.compute_max_ms}}},
+         {"compute_cpu_ms",
+          {{"p50", r.compute_cpu_p50_ms}, {"p95", r.compute_cpu_p95_ms}}}});
     if (r.barn_score) {
       summary.back()["barn_score"] = *r.barn_score;
     }
@@ -330,12 +333,12 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   if (target.has_parent_path()) {
     std::filesystem::create_directories(target.parent_path(), error);
   }
-  const std::string temporary =
-      path + ".tmp." + std::to_string(::getpid());
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw InputError(path, "", "cannot write (temporary file " + temporary + ")");
+      throw InputError(path, "",
+                       "cannot write (temporary file " + temporary + ")");
     }
     out << content;
     out.flush();

@@ -34,9 +34,9 @@ struct SummaryRow {
   double time_to_goal_s = 0.0;  // Mean over this planner's successes.
   int collisions = 0;           // Episodes that ended in a collision.
   std::vector<std::pair<std::string, int>> outcomes;  // Counts by outcome.
-  double nonnavigable_m = 0.0;  // Mean per episode.
+  double nonnavigable_m = 0.0;                        // Mean per episode.
   double min_clearance_m = 0.0;  // Mean of episodes' minima (finite ones).
-  double jerk_rms = 0.0;        // Mean.
+  double jerk_rms = 0.0;         // Mean.
   double compute_mean_ms = 0.0;  // Pooled over every action.
   double compute_p50_ms = 0.0;
   double compute_p95_ms = 0.0;
@@ -57,7 +57,7 @@ struct Comparison {
   int a_only = 0;  // Pairs only a completed.
   int b_only = 0;
   double mcnemar_p = 1.0;
-  int n_common = 0;  // Pairs both completed.
+  int n_common = 0;                 // Pairs both completed.
   double path_median_diff_m = 0.0;  // Median of a - b over them.
   double wilcoxon_p = 1.0;
 };

@@ -24,7 +24,8 @@ std::string FormatValue(const nlohmann::json& v) {
 }
 
 PlannerVariant MakeVariant(std::string name, const std::string& type,
-                           nlohmann::json params, const PlannerRegistry& registry,
+                           nlohmann::json params,
+                           const PlannerRegistry& registry,
                            const std::string& file, const std::string& path) {
   PlannerVariant v;
   v.name = std::move(name);
@@ -51,8 +52,10 @@ nlohmann::json LoadScenarioDocument(const std::string& path,
 }  // namespace
 
 std::string DefaultVariantName(const std::string& type) {
-  if (type == "idwa") return "i-dwa";
-  if (type == "dwa") return "dwa-full";
+  if (type == "idwa")
+    return "i-dwa";
+  if (type == "dwa")
+    return "dwa-full";
   return type;
 }
 
@@ -79,9 +82,11 @@ std::vector<std::pair<std::string, nlohmann::json>> ExpandSweep(
     for (size_t a = 0; a < axes.size(); ++a) {
       const nlohmann::json& value = axes[a].second[index[a]];
       p[axes[a].first] = value;
-      label += (label.empty() ? "" : ",") + axes[a].first + "=" + FormatValue(value);
+      label +=
+          (label.empty() ? "" : ",") + axes[a].first + "=" + FormatValue(value);
     }
-    out.emplace_back(axes.empty() ? name : name + "[" + label + "]", std::move(p));
+    out.emplace_back(axes.empty() ? name : name + "[" + label + "]",
+                     std::move(p));
     // Odometer increment, last axis fastest.
     size_t a = axes.size();
     while (a > 0) {
@@ -180,9 +185,11 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
     const std::string name = p.StringOr("name", DefaultVariantName(type));
     const nlohmann::json params =
         p.Has("params") ? p.raw()["params"] : nlohmann::json::object();
-    std::vector<std::pair<std::string, nlohmann::json>> variants = {{name, params}};
+    std::vector<std::pair<std::string, nlohmann::json>> variants = {
+        {name, params}};
     if (p.Has("sweep")) {
-      variants = ExpandSweep(name, params, p.raw()["sweep"], file, p.path() + ".sweep");
+      variants = ExpandSweep(name, params, p.raw()["sweep"], file,
+                             p.path() + ".sweep");
       // Check each swept value on its own first, so that an unknown name or
       // a bad value is reported where it is written (planners[i].sweep.w1),
       // not at the variant's params, where it does not appear.
@@ -214,7 +221,8 @@ Suite CombineSuites(std::vector<Suite> suites) {
     for (SuiteScenario& sc : s.scenarios) {
       bool known = false;
       for (const SuiteScenario& mine : out.scenarios) {
-        known = known || mine.document.value("name", "") == sc.document.value("name", "");
+        known = known || mine.document.value("name", "") ==
+                             sc.document.value("name", "");
       }
       if (!known) {
         out.scenarios.push_back(std::move(sc));
@@ -227,8 +235,8 @@ Suite CombineSuites(std::vector<Suite> suites) {
           known = true;
           if (mine.type != v.type || mine.params != v.params) {
             throw InputError(s.file, "planners",
-                             "variant \"" + v.name + "\" differs from the one in " +
-                                 out.file);
+                             "variant \"" + v.name +
+                                 "\" differs from the one in " + out.file);
           }
         }
       }

@@ -12,16 +12,21 @@
 namespace povbench {
 
 TableFormat ParseTableFormat(const std::string& text) {
-  if (text == "md" || text == "markdown") return TableFormat::kMarkdown;
-  if (text == "csv") return TableFormat::kCsv;
-  if (text == "latex" || text == "tex") return TableFormat::kLatex;
+  if (text == "md" || text == "markdown")
+    return TableFormat::kMarkdown;
+  if (text == "csv")
+    return TableFormat::kCsv;
+  if (text == "latex" || text == "tex")
+    return TableFormat::kLatex;
   throw InputError("povbench table", "--format",
                    "unknown format \"" + text + "\" (known: md, csv, latex)");
 }
 
 TableLayout ParseTableLayout(const std::string& text) {
-  if (text == "long") return TableLayout::kLong;
-  if (text == "wide") return TableLayout::kWide;
+  if (text == "long")
+    return TableLayout::kLong;
+  if (text == "wide")
+    return TableLayout::kWide;
   throw InputError("povbench table", "--layout",
                    "unknown layout \"" + text + "\" (known: long, wide)");
 }
@@ -70,9 +75,11 @@ std::string Render(const std::vector<std::string>& header,
   switch (format) {
     case TableFormat::kMarkdown: {
       out << "|";
-      for (const std::string& h : header) out << " " << h << " |";
+      for (const std::string& h : header)
+        out << " " << h << " |";
       out << "\n|";
-      for (size_t i = 0; i < header.size(); ++i) out << (numeric[i] ? " ---: |" : " --- |");
+      for (size_t i = 0; i < header.size(); ++i)
+        out << (numeric[i] ? " ---: |" : " --- |");
       out << "\n";
       for (const Row& row : rows) {
         out << "|";
@@ -85,21 +92,25 @@ std::string Render(const std::vector<std::string>& header,
     }
     case TableFormat::kCsv: {
       auto quote = [](const std::string& s) {
-        if (s.find_first_of(",\"\n") == std::string::npos) return s;
+        if (s.find_first_of(",\"\n") == std::string::npos)
+          return s;
         std::string q = "\"";
         for (char c : s) {
           q += c;
-          if (c == '"') q += '"';
+          if (c == '"')
+            q += '"';
         }
         return q + "\"";
       };
-      for (size_t i = 0; i < header.size(); ++i) out << (i ? "," : "") << quote(header[i]);
+      for (size_t i = 0; i < header.size(); ++i)
+        out << (i ? "," : "") << quote(header[i]);
       out << ",best\n";
       for (const Row& row : rows) {
         std::string best;
         for (size_t i = 0; i < row.size(); ++i) {
           out << (i ? "," : "") << quote(row[i].text);
-          if (row[i].best) best += (best.empty() ? "" : ";") + header[i];
+          if (row[i].best)
+            best += (best.empty() ? "" : ";") + header[i];
         }
         out << "," << quote(best) << "\n";
       }
@@ -107,7 +118,8 @@ std::string Render(const std::vector<std::string>& header,
     }
     case TableFormat::kLatex: {
       out << "\\begin{tabular}{";
-      for (size_t i = 0; i < header.size(); ++i) out << (numeric[i] ? "r" : "l");
+      for (size_t i = 0; i < header.size(); ++i)
+        out << (numeric[i] ? "r" : "l");
       out << "}\n\\toprule\n";
       for (size_t i = 0; i < header.size(); ++i) {
         out << (i ? " & " : "") << EscapeLatex(header[i]);
@@ -120,7 +132,8 @@ std::string Render(const std::vector<std::string>& header,
         }
         for (size_t i = 0; i < rows[r].size(); ++i) {
           const std::string t = EscapeLatex(rows[r][i].text);
-          out << (i ? " & " : "") << (rows[r][i].best ? "\\textbf{" + t + "}" : t);
+          out << (i ? " & " : "")
+              << (rows[r][i].best ? "\\textbf{" + t + "}" : t);
         }
         out << " \\\\\n";
       }
@@ -140,16 +153,20 @@ void MarkBest(std::vector<Row>* rows, const std::vector<double>& values,
   double worst = larger_is_better ? INFINITY : -INFINITY;
   int count = 0;
   for (size_t r = begin; r < end; ++r) {
-    if (!valid[r]) continue;
+    if (!valid[r])
+      continue;
     ++count;
-    best = larger_is_better ? std::max(best, values[r]) : std::min(best, values[r]);
-    worst = larger_is_better ? std::min(worst, values[r]) : std::max(worst, values[r]);
+    best = larger_is_better ? std::max(best, values[r])
+                            : std::min(best, values[r]);
+    worst = larger_is_better ? std::min(worst, values[r])
+                             : std::max(worst, values[r]);
   }
   if (count < 2 || best == worst) {
     return;
   }
   for (size_t r = begin; r < end; ++r) {
-    if (valid[r] && std::abs(values[r] - best) <= 1e-12 * std::max(1.0, std::abs(best))) {
+    if (valid[r] &&
+        std::abs(values[r] - best) <= 1e-12 * std::max(1.0, std::abs(best))) {
       (*rows)[r][col].best = true;
     }
   }
@@ -173,12 +190,14 @@ bool HasTerrain(const Report& report) {
 
 std::string LongTable(const Report& report, TableFormat format) {
   std::vector<std::string> header = {
-      "Scenario", "Planner", "n", "Success [95% CI]", "SPL",
-      "Path m (common)", "Time s", "Collisions", "Compute p50/p95 ms"};
-  std::vector<bool> numeric = {false, false, true, true, true, true, true, true, true};
+      "Scenario",        "Planner", "n",          "Success [95% CI]",  "SPL",
+      "Path m (common)", "Time s",  "Collisions", "Compute p50/p95 ms"};
+  std::vector<bool> numeric = {false, false, true, true, true,
+                               true,  true,  true, true};
   // Optional columns, after the fixed ones so their indices stay put.
-  const bool barn = std::any_of(report.summary.begin(), report.summary.end(),
-                                [](const SummaryRow& s) { return s.barn_score.has_value(); });
+  const bool barn =
+      std::any_of(report.summary.begin(), report.summary.end(),
+                  [](const SummaryRow& s) { return s.barn_score.has_value(); });
   const bool terrain = HasTerrain(report);
   if (terrain) {
     header.push_back("Off-nav m");
@@ -189,7 +208,8 @@ std::string LongTable(const Report& report, TableFormat format) {
     numeric.push_back(true);
   }
   std::vector<Row> rows;
-  std::vector<double> success, spl, path, time, collisions, compute, offnav, barn_score;
+  std::vector<double> success, spl, path, time, collisions, compute, offnav,
+      barn_score;
   std::vector<bool> has_path, has_time, has_barn, all;
   std::vector<size_t> starts;
   std::string scenario;
@@ -198,18 +218,19 @@ std::string LongTable(const Report& report, TableFormat format) {
       starts.push_back(rows.size());
       scenario = s.scenario;
     }
-    rows.push_back({{s.scenario},
-                    {s.planner},
-                    {std::to_string(s.n)},
-                    {Fixed(s.success_rate, 2) + " [" + Fixed(s.success_ci95.first, 2) +
-                     ", " + Fixed(s.success_ci95.second, 2) + "]"},
-                    {Fixed(s.spl, 3)},
-                    {s.n_common > 0 ? Fixed(s.path_length_common_m, 2) + " (" +
-                                          std::to_string(s.n_common) + ")"
-                                    : "-"},
-                    {s.successes > 0 ? Fixed(s.time_to_goal_s, 1) : "-"},
-                    {std::to_string(s.collisions)},
-                    {Fixed(s.compute_p50_ms, 3) + " / " + Fixed(s.compute_p95_ms, 3)}});
+    rows.push_back(
+        {{s.scenario},
+         {s.planner},
+         {std::to_string(s.n)},
+         {Fixed(s.success_rate, 2) + " [" + Fixed(s.success_ci95.first, 2) +
+          ", " + Fixed(s.success_ci95.second, 2) + "]"},
+         {Fixed(s.spl, 3)},
+         {s.n_common > 0 ? Fixed(s.path_length_common_m, 2) + " (" +
+                               std::to_string(s.n_common) + ")"
+                         : "-"},
+         {s.successes > 0 ? Fixed(s.time_to_goal_s, 1) : "-"},
+         {std::to_string(s.collisions)},
+         {Fixed(s.compute_p50_ms, 3) + " / " + Fixed(s.compute_p95_ms, 3)}});
     if (terrain) {
       rows.back().push_back({Fixed(s.nonnavigable_m, 2)});
     }
@@ -253,9 +274,11 @@ std::string WideTable(const Report& report, TableFormat format) {
   std::vector<std::string> scenarios, planners;
   std::map<std::pair<std::string, std::string>, const SummaryRow*> cell;
   for (const SummaryRow& s : report.summary) {
-    if (std::find(scenarios.begin(), scenarios.end(), s.scenario) == scenarios.end())
+    if (std::find(scenarios.begin(), scenarios.end(), s.scenario) ==
+        scenarios.end())
       scenarios.push_back(s.scenario);
-    if (std::find(planners.begin(), planners.end(), s.planner) == planners.end())
+    if (std::find(planners.begin(), planners.end(), s.planner) ==
+        planners.end())
       planners.push_back(s.planner);
     cell[{s.planner, s.scenario}] = &s;
   }
@@ -284,7 +307,8 @@ std::string WideTable(const Report& report, TableFormat format) {
         continue;
       }
       const SummaryRow& s = *it->second;
-      row.push_back({Fixed(s.success_rate, 2) + " (" + std::to_string(s.n) + ")"});
+      row.push_back(
+          {Fixed(s.success_rate, 2) + " (" + std::to_string(s.n) + ")"});
       row.push_back({Fixed(s.spl, 3)});
       values[1 + 2 * k].push_back(s.success_rate);
       values[2 + 2 * k].push_back(s.spl);
@@ -301,9 +325,11 @@ std::string WideTable(const Report& report, TableFormat format) {
 
 std::string TestsTable(const Report& report, TableFormat format) {
   const std::vector<std::string> header = {
-      "Scenario", "A vs B", "Pairs", "A only / B only", "McNemar p",
-      "Both done", "Path A-B median m", "Wilcoxon p"};
-  const std::vector<bool> numeric = {false, false, true, true, true, true, true, true};
+      "Scenario",          "A vs B",    "Pairs",
+      "A only / B only",   "McNemar p", "Both done",
+      "Path A-B median m", "Wilcoxon p"};
+  const std::vector<bool> numeric = {false, false, true, true,
+                                     true,  true,  true, true};
   std::vector<Row> rows;
   std::vector<size_t> starts;
   std::string scenario;
@@ -312,14 +338,15 @@ std::string TestsTable(const Report& report, TableFormat format) {
       starts.push_back(rows.size());
       scenario = c.scenario;
     }
-    rows.push_back({{c.scenario},
-                    {c.a + " vs " + c.b},
-                    {std::to_string(c.n_pairs)},
-                    {std::to_string(c.a_only) + " / " + std::to_string(c.b_only)},
-                    {PValue(c.mcnemar_p)},
-                    {std::to_string(c.n_common)},
-                    {c.n_common > 0 ? Fixed(c.path_median_diff_m, 2) : "-"},
-                    {c.n_common > 0 ? PValue(c.wilcoxon_p) : "-"}});
+    rows.push_back(
+        {{c.scenario},
+         {c.a + " vs " + c.b},
+         {std::to_string(c.n_pairs)},
+         {std::to_string(c.a_only) + " / " + std::to_string(c.b_only)},
+         {PValue(c.mcnemar_p)},
+         {std::to_string(c.n_common)},
+         {c.n_common > 0 ? Fixed(c.path_median_diff_m, 2) : "-"},
+         {c.n_common > 0 ? PValue(c.wilcoxon_p) : "-"}});
   }
   return Render(header, rows, format, numeric, starts);
 }
@@ -333,8 +360,9 @@ std::string FormatTables(const Report& report, TableFormat format,
   if (!report.comparisons.empty()) {
     out += format == TableFormat::kCsv ? "\n" : "\n";
     if (format == TableFormat::kMarkdown) {
-      out += "Paired tests (McNemar exact on success, Wilcoxon signed-rank on "
-             "path length over the pairs both completed):\n\n";
+      out +=
+          "Paired tests (McNemar exact on success, Wilcoxon signed-rank on "
+          "path length over the pairs both completed):\n\n";
     }
     out += TestsTable(report, format);
   }
@@ -346,8 +374,10 @@ Report CombineReports(const std::vector<Report>& reports,
   std::map<std::string, int> seen;
   for (const Report& r : reports) {
     std::set<std::string> mine;
-    for (const EpisodeResult& e : r.episodes) mine.insert(e.planner);
-    for (const std::string& p : mine) ++seen[p];
+    for (const EpisodeResult& e : r.episodes)
+      mine.insert(e.planner);
+    for (const std::string& p : mine)
+      ++seen[p];
   }
   Report out;
   if (!reports.empty()) {

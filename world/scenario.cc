@@ -60,8 +60,8 @@ bool Scenario::Contains(const Vector2d& p, double margin) const {
 double Scenario::StaticClearance(const Vector2d& p) const {
   double best = std::numeric_limits<double>::infinity();
   if (walls) {
-    best = std::min({p.x(), p.y(), arena_size.x() - p.x(),
-                     arena_size.y() - p.y()});
+    best = std::min(
+        {p.x(), p.y(), arena_size.x() - p.x(), arena_size.y() - p.y()});
     best = std::max(best, 0.0);
   }
   for (const Obstacle& o : obstacles) {
@@ -262,8 +262,8 @@ std::vector<Obstacle> RunGenerator(const JsonNode& node, const Scenario& s) {
   spec.min_gap = NonNegative(node.At("min_gap"));
   if (node.Has("classes")) {
     for (const JsonNode& c : node.At("classes").Elements()) {
-      c.ExpectOnlyKeys({"class", "shape", "radius", "size", "height",
-                        "weight"});
+      c.ExpectOnlyKeys(
+          {"class", "shape", "radius", "size", "height", "weight"});
       spec.classes.push_back(ReadGeneratedClass(c));
     }
     if (spec.classes.empty()) {
@@ -277,9 +277,11 @@ std::vector<Obstacle> RunGenerator(const JsonNode& node, const Scenario& s) {
   spec.max_count = node.IntOr("max_count", spec.max_count);
   // Bounded, so that no scenario file can make loading run for hours.
   if (spec.attempts < 1 || spec.attempts > 1000 || spec.fill_darts < 0 ||
-      spec.fill_darts > 1000000 || spec.max_count < 0 || spec.max_count > 100000) {
-    node.Fail("attempts must be in [1, 1000], fill_darts in [0, 1000000] and "
-              "max_count in [0, 100000]");
+      spec.fill_darts > 1000000 || spec.max_count < 0 ||
+      spec.max_count > 100000) {
+    node.Fail(
+        "attempts must be in [1, 1000], fill_darts in [0, 1000000] and "
+        "max_count in [0, 100000]");
   }
   return GeneratePoissonDisk(spec, s.obstacles);
 }
@@ -301,21 +303,28 @@ void ReadEpisodes(const JsonNode& node, EpisodeSpec* e) {
     }
     e->seed = static_cast<uint64_t>(seed);
   }
-  if (node.Has("min_distance")) e->min_distance = NonNegative(node.At("min_distance"));
-  if (node.Has("max_distance")) e->max_distance = Positive(node.At("max_distance"));
-  if (node.Has("clearance")) e->clearance = NonNegative(node.At("clearance"));
-  if (node.Has("time_limit")) e->time_limit = Positive(node.At("time_limit"));
-  if (node.Has("goal_tolerance")) e->goal_tolerance = Positive(node.At("goal_tolerance"));
-  if (node.Has("stuck_window")) e->stuck_window = Positive(node.At("stuck_window"));
-  if (node.Has("stuck_progress")) e->stuck_progress = NonNegative(node.At("stuck_progress"));
+  if (node.Has("min_distance"))
+    e->min_distance = NonNegative(node.At("min_distance"));
+  if (node.Has("max_distance"))
+    e->max_distance = Positive(node.At("max_distance"));
+  if (node.Has("clearance"))
+    e->clearance = NonNegative(node.At("clearance"));
+  if (node.Has("time_limit"))
+    e->time_limit = Positive(node.At("time_limit"));
+  if (node.Has("goal_tolerance"))
+    e->goal_tolerance = Positive(node.At("goal_tolerance"));
+  if (node.Has("stuck_window"))
+    e->stuck_window = Positive(node.At("stuck_window"));
+  if (node.Has("stuck_progress"))
+    e->stuck_progress = NonNegative(node.At("stuck_progress"));
   if (e->min_distance > e->max_distance) {
     node.Fail("min_distance exceeds max_distance");
   }
 }
 
 void ReadRobot(const JsonNode& node, RobotSpec* r) {
-  node.ExpectOnlyKeys({"footprint", "v_max", "omega_max", "a_max",
-                       "alpha_max", "physics_rate", "control_rate"});
+  node.ExpectOnlyKeys({"footprint", "v_max", "omega_max", "a_max", "alpha_max",
+                       "physics_rate", "control_rate"});
   if (node.Has("footprint")) {
     const JsonNode f = node.At("footprint");
     r->footprint = f.Vec2();
@@ -323,12 +332,18 @@ void ReadRobot(const JsonNode& node, RobotSpec* r) {
       f.Fail("footprint sides must be > 0");
     }
   }
-  if (node.Has("v_max")) r->v_max = Positive(node.At("v_max"));
-  if (node.Has("omega_max")) r->omega_max = Positive(node.At("omega_max"));
-  if (node.Has("a_max")) r->a_max = Positive(node.At("a_max"));
-  if (node.Has("alpha_max")) r->alpha_max = Positive(node.At("alpha_max"));
-  if (node.Has("physics_rate")) r->physics_rate = Positive(node.At("physics_rate"));
-  if (node.Has("control_rate")) r->control_rate = Positive(node.At("control_rate"));
+  if (node.Has("v_max"))
+    r->v_max = Positive(node.At("v_max"));
+  if (node.Has("omega_max"))
+    r->omega_max = Positive(node.At("omega_max"));
+  if (node.Has("a_max"))
+    r->a_max = Positive(node.At("a_max"));
+  if (node.Has("alpha_max"))
+    r->alpha_max = Positive(node.At("alpha_max"));
+  if (node.Has("physics_rate"))
+    r->physics_rate = Positive(node.At("physics_rate"));
+  if (node.Has("control_rate"))
+    r->control_rate = Positive(node.At("control_rate"));
   const double ratio = r->physics_rate / r->control_rate;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9) {
     node.Fail("physics_rate must be a whole multiple of control_rate");
@@ -342,10 +357,14 @@ void ReadCamera(const JsonNode& node, CameraSpec* c) {
   c->width = node.IntOr("width", c->width);
   c->height = node.IntOr("height", c->height);
   c->hfov_deg = node.NumberOr("hfov_deg", c->hfov_deg);
-  if (node.Has("fx")) c->fx = Positive(node.At("fx"));
-  if (node.Has("fy")) c->fy = Positive(node.At("fy"));
-  if (node.Has("cx")) c->cx = node.At("cx").Number();
-  if (node.Has("cy")) c->cy = node.At("cy").Number();
+  if (node.Has("fx"))
+    c->fx = Positive(node.At("fx"));
+  if (node.Has("fy"))
+    c->fy = Positive(node.At("fy"));
+  if (node.Has("cx"))
+    c->cx = node.At("cx").Number();
+  if (node.Has("cy"))
+    c->cy = node.At("cy").Number();
   c->pitch_deg = node.NumberOr("pitch_deg", c->pitch_deg);
   c->mount_height = node.NumberOr("mount_height", c->mount_height);
   c->mount_forward = node.NumberOr("mount_forward", c->mount_forward);
@@ -397,8 +416,8 @@ void ReadPairs(const JsonNode& node, Scenario* s) {
 
 const Obstacle* FootprintOverlap(const Scenario& s, const Eigen::Vector3d& pose,
                                  bool* outside) {
-  const Polygon footprint = BoxCorners(pose.head<2>(), s.robot.footprint,
-                                       pose.z());
+  const Polygon footprint =
+      BoxCorners(pose.head<2>(), s.robot.footprint, pose.z());
   *outside = false;
   for (const Vector2d& corner : footprint) {
     *outside = *outside || !s.Contains(corner);
@@ -412,9 +431,9 @@ const Obstacle* FootprintOverlap(const Scenario& s, const Eigen::Vector3d& pose,
       overlap = PointPolygonDistance(o.center, footprint) < o.radius;
     } else {
       for (size_t i = 0; i < footprint.size() && !overlap; ++i) {
-        overlap = SegmentPolygonDistance(
-                      footprint[i], footprint[(i + 1) % footprint.size()],
-                      o.outline) <= 0.0;
+        overlap = SegmentPolygonDistance(footprint[i],
+                                         footprint[(i + 1) % footprint.size()],
+                                         o.outline) <= 0.0;
       }
       overlap = overlap || PointInPolygon(o.outline[0], footprint);
     }
@@ -453,11 +472,15 @@ Scenario ParseScenario(const nlohmann::json& document,
     size.Fail("arena sides must be > 0");
   }
   s.walls = arena.BoolOr("walls", true);
-  if (arena.Has("wall_height")) s.wall_height = Positive(arena.At("wall_height"));
-  if (arena.Has("wall_thickness")) s.wall_thickness = Positive(arena.At("wall_thickness"));
+  if (arena.Has("wall_height"))
+    s.wall_height = Positive(arena.At("wall_height"));
+  if (arena.Has("wall_thickness"))
+    s.wall_thickness = Positive(arena.At("wall_thickness"));
 
-  if (root.Has("robot")) ReadRobot(root.At("robot"), &s.robot);
-  if (root.Has("camera")) ReadCamera(root.At("camera"), &s.camera);
+  if (root.Has("robot"))
+    ReadRobot(root.At("robot"), &s.robot);
+  if (root.Has("camera"))
+    ReadCamera(root.At("camera"), &s.camera);
 
   if (root.Has("ground")) {
     const JsonNode ground = root.At("ground");
@@ -515,8 +538,10 @@ Scenario ParseScenario(const nlohmann::json& document,
     }
   }
 
-  if (root.Has("episodes")) ReadEpisodes(root.At("episodes"), &s.episodes);
-  if (root.Has("pairs")) ReadPairs(root.At("pairs"), &s);
+  if (root.Has("episodes"))
+    ReadEpisodes(root.At("episodes"), &s.episodes);
+  if (root.Has("pairs"))
+    ReadPairs(root.At("pairs"), &s);
   if (root.Has("barn")) {
     const JsonNode barn = root.At("barn");
     barn.ExpectOnlyKeys({"reference_length_m"});

@@ -25,7 +25,8 @@ dwa::DwaConfig IdwaDefaults() {
 
 std::vector<ParamSpec> IdwaPlanner::Params() {
   std::vector<ParamSpec> params = dwa::DwaParams(IdwaDefaults());
-  params.push_back(ParamSpec::Integer("mask_median", 0, 0, 7,
+  params.push_back(
+      ParamSpec::Integer("mask_median", 0, 0, 7,
                          "px radius of a median filter on the mask before "
                          "the horizon, against specks of mis-segmentation "
                          "(0: off, as published)"));
@@ -36,7 +37,8 @@ std::vector<ParamSpec> IdwaPlanner::Params() {
   return params;
 }
 
-IdwaPlanner::IdwaPlanner(const ParamValues& params, const PlannerContext& context)
+IdwaPlanner::IdwaPlanner(const ParamValues& params,
+                         const PlannerContext& context)
     : context_(context),
       config_(dwa::DwaConfigFrom(params)),
       memory_(params.Number("memory"), kMemoryRange),
@@ -66,9 +68,11 @@ Action IdwaPlanner::Act(const Observation& o, PlannerTrace* trace) {
   if (trace != nullptr) {
     dwa::TraceCandidates(config_, decision, trace);
     for (const Eigen::Vector2d& p : field.points()) {
-      trace->points.push_back({"obstacle", TraceFrame::kBody, p, {255, 60, 0}, 2});
+      trace->points.push_back(
+          {"obstacle", TraceFrame::kBody, p, {255, 60, 0}, 2});
     }
-    trace->scalars["obstacle_points"] = static_cast<double>(field.points().size());
+    trace->scalars["obstacle_points"] =
+        static_cast<double>(field.points().size());
   }
   return decision.action;
 }

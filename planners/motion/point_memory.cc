@@ -36,7 +36,8 @@ void PointMemory::Update(double v, double omega, double dt,
   const double c = std::cos(end.yaw), s = std::sin(end.yaw);
   for (auto it = points_.rbegin(); it != points_.rend(); ++it) {
     const Vector2d d = it->p - Vector2d(end.x, end.y);
-    Remembered next{{c * d.x() + s * d.y(), -s * d.x() + c * d.y()}, it->age + dt};
+    Remembered next{{c * d.x() + s * d.y(), -s * d.x() + c * d.y()},
+                    it->age + dt};
     if (next.age > lifetime_ || next.p.norm() > range_) {
       continue;
     }

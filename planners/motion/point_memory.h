@@ -44,7 +44,7 @@ class PointMemory {
   static constexpr double kCell = 0.02;  // m
   double lifetime_;
   double range_;
-  std::vector<Remembered> points_;  // Oldest first.
+  std::vector<Remembered> points_;     // Oldest first.
   std::unordered_set<int64_t> cells_;  // Scratch for the thinning.
 };
 

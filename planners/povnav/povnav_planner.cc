@@ -6,12 +6,12 @@
 
 #include "planners/povnav/features.h"
 #include "planners/povnav/goal_corridor.h"
-#include "planners/vision/horizon.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/pareto.h"
 #include "planners/povnav/pog.h"
 #include "planners/povnav/safety_governor.h"
 #include "planners/povnav/visual_path.h"
+#include "planners/vision/horizon.h"
 
 namespace povbench {
 
@@ -54,8 +54,7 @@ std::vector<ParamSpec> PovNavPlanner::Params() {
                         "rad: |phi| at which v reaches 0"),
       ParamSpec::Number("k_p", 0.8, 0.0, 50.0,
                         "rate (1/s) at which the servo closes phi"),
-      ParamSpec::Number("k_d", 0.2, 0.0, 10.0,
-                        "omega per rad/s of dphi/dt"),
+      ParamSpec::Number("k_d", 0.2, 0.0, 10.0, "omega per rad/s of dphi/dt"),
       ParamSpec::Number("tau", 0.2, 0.0, 5.0,
                         "s: low-pass time constant of dphi/dt"),
       ParamSpec::Number("min_turn_radius", 0.0, 0.0, 10.0,
@@ -88,9 +87,12 @@ std::vector<ParamSpec> PovNavPlanner::Params() {
 namespace {
 
 PovNavPlanner::Variant ParseVariant(const std::string& name) {
-  if (name == "no_pareto") return PovNavPlanner::Variant::kNoPareto;
-  if (name == "pog") return PovNavPlanner::Variant::kPog;
-  if (name == "hog_direct") return PovNavPlanner::Variant::kHogDirect;
+  if (name == "no_pareto")
+    return PovNavPlanner::Variant::kNoPareto;
+  if (name == "pog")
+    return PovNavPlanner::Variant::kPog;
+  if (name == "hog_direct")
+    return PovNavPlanner::Variant::kHogDirect;
   return PovNavPlanner::Variant::kFull;
 }
 
@@ -120,7 +122,9 @@ ServoGains Gains(const ParamValues& p, const PlannerContext& c,
   return g;
 }
 
-TraceColor Rgb(uint8_t r, uint8_t g, uint8_t b) { return {r, g, b}; }
+TraceColor Rgb(uint8_t r, uint8_t g, uint8_t b) {
+  return {r, g, b};
+}
 
 }  // namespace
 
@@ -142,15 +146,15 @@ PovNavPlanner::PovNavPlanner(const ParamValues& params,
       mask_filter_(static_cast<int>(params.Integer("mask_median"))),
       memory_(params.Number("safety_memory"), kMemoryRange),
       servo_(Gains(params, context, frame_)),
-      min_hog_distance_(
-          ProximityPixels(context.camera, frame_, params.Number("min_subgoal"))),
-      lambda_stop_px_(
-          ProximityPixels(context.camera, frame_, params.Number("lambda_stop"))),
+      min_hog_distance_(ProximityPixels(context.camera, frame_,
+                                        params.Number("min_subgoal"))),
+      lambda_stop_px_(ProximityPixels(context.camera, frame_,
+                                      params.Number("lambda_stop"))),
       lambda_free_px_(
           ProximityPixels(context.camera, frame_, params.Number("lambda0"))) {
-
   governor_.horizon = params.Number("safety_horizon");
-  const auto row = context.camera.RowOfGroundForward(params.Number("lookahead"));
+  const auto row =
+      context.camera.RowOfGroundForward(params.Number("lookahead"));
   lookahead_row_ = row ? static_cast<int>(std::floor(*row)) : 0;
 }
 
@@ -160,7 +164,8 @@ PlannerNeeds PovNavPlanner::needs() const {
   return n;
 }
 
-std::optional<HorizonPixel> PovNavPlanner::GoalInView(const Observation& o) const {
+std::optional<HorizonPixel> PovNavPlanner::GoalInView(
+    const Observation& o) const {
   const auto pixel = context_.camera.ProjectGround(o.goal_body);
   if (!pixel || o.goal_body.norm() > final_approach_m_) {
     return std::nullopt;
@@ -169,7 +174,8 @@ std::optional<HorizonPixel> PovNavPlanner::GoalInView(const Observation& o) cons
   // A goal below the image is in the blind zone in front of the camera:
   // aim at its column on the bottom row. A tall obstacle there would hide
   // the bottom row, so a navigable bottom row means the zone is clear.
-  const int v = std::min(static_cast<int>(std::floor(pixel->y())), frame_.height - 1);
+  const int v =
+      std::min(static_cast<int>(std::floor(pixel->y())), frame_.height - 1);
   if (!CorridorOnNavigableGround(psi_, frame_.height, clearance_.obstacle,
                                  frame_.u_s, u, v)) {
     return std::nullopt;
@@ -202,7 +208,8 @@ Action PovNavPlanner::FinalApproach(const HorizonPixel& goal, double theta,
       blind ? 1.0 : AlignmentPerYaw(context_.camera, frame_, aim);
   if (trace != nullptr) {
     trace->notes["mode"] = "final_approach";
-    trace->points.push_back({"hog", TraceFrame::kImage, aim, Rgb(0, 90, 255), 6});
+    trace->points.push_back(
+        {"hog", TraceFrame::kImage, aim, Rgb(0, 90, 255), 6});
     trace->scalars["phi"] = phi;
     trace->scalars["theta"] = theta;
   }
@@ -343,16 +350,20 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
   const double lambda = Proximity(psi_, frame_, &closest);
   if (trace != nullptr) {
     trace->image = NavigabilityImage(psi_, frame_.height);
-    TracePolyline horizon{"horizon", TraceFrame::kImage, {}, Rgb(255, 230, 0), 2};
+    TracePolyline horizon{
+        "horizon", TraceFrame::kImage, {}, Rgb(255, 230, 0), 2};
     for (int u = 0; u < static_cast<int>(psi_.size()); ++u) {
-      horizon.points.emplace_back(u + 0.5, std::min(psi_[u], frame_.height) + 0.5);
+      horizon.points.emplace_back(u + 0.5,
+                                  std::min(psi_[u], frame_.height) + 0.5);
     }
     trace->lines.push_back(std::move(horizon));
     trace->points.push_back({"pog", TraceFrame::kImage,
-                             frame_.ToImagePoint(pog.point), Rgb(255, 0, 0), 6});
-    trace->points.push_back({"lambda", TraceFrame::kImage,
-                             frame_.ToImagePoint(HorizonPoint(psi_, frame_, closest)),
-                             Rgb(255, 60, 60), 4});
+                             frame_.ToImagePoint(pog.point), Rgb(255, 0, 0),
+                             6});
+    trace->points.push_back(
+        {"lambda", TraceFrame::kImage,
+         frame_.ToImagePoint(HorizonPoint(psi_, frame_, closest)),
+         Rgb(255, 60, 60), 4});
     trace->scalars["theta"] = theta;
     trace->scalars["lambda_px"] = lambda;
   }
@@ -363,8 +374,8 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
   // without it a robot skirting an obstacle dithers at |theta| = pi/2.
   const bool servoing = mode_ == Mode::kServo;
   const bool turn_to_goal =
-      pog.behind &&
-      (!servoing || std::abs(theta) > std::numbers::pi / 2 + behind_hysteresis_);
+      pog.behind && (!servoing || std::abs(theta) > std::numbers::pi / 2 +
+                                                        behind_hysteresis_);
   if (turn_to_goal || (mode_ == Mode::kTurnToGoal && pog.behind)) {
     mode_ = Mode::kTurnToGoal;
     servo_.Reset();
@@ -411,14 +422,18 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
   if (trace != nullptr) {
     if (variant_ != Variant::kNoPareto) {
       for (size_t i : candidates) {
-        trace->points.push_back({"pareto", TraceFrame::kImage,
+        trace->points.push_back({"pareto",
+                                 TraceFrame::kImage,
                                  {pixels[i].u + 0.5, pixels[i].v + 0.5},
-                                 Rgb(255, 0, 255), 2});
+                                 Rgb(255, 0, 255),
+                                 2});
       }
     }
-    trace->points.push_back({"hog", TraceFrame::kImage,
+    trace->points.push_back({"hog",
+                             TraceFrame::kImage,
                              {target.u + 0.5, target.v + 0.5},
-                             Rgb(0, 90, 255), 6});
+                             Rgb(0, 90, 255),
+                             6});
     trace->scalars["hog_f1"] = target.f1;
     trace->scalars["hog_f2"] = target.f2;
   }
@@ -427,8 +442,8 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
   double phi = PlanningAngle(target.p);
   Vector2d aim(target.u + 0.5, target.v + 0.5);  // Image point phi is of.
   if (variant_ != Variant::kHogDirect) {
-    const auto path = PlanVisualPath(free_, frame_, target.u, target.v,
-                                     clearance_.obstacle);
+    const auto path =
+        PlanVisualPath(free_, frame_, target.u, target.v, clearance_.obstacle);
     if (!path) {
       return Blocked(theta, trace);
     }
@@ -436,21 +451,21 @@ Action PovNavPlanner::Decide(const Observation& o, PlannerTrace* trace) {
     phi = Alignment(*path, frame_, lookahead_row_, &free_, &lookahead);
     aim = lookahead;
     if (trace != nullptr) {
-      trace->lines.push_back({"path", TraceFrame::kImage, path->points,
-                              Rgb(0, 200, 0), 2});
-      trace->lines.push_back({"safe_left", TraceFrame::kImage, path->left,
-                              Rgb(0, 120, 255), 1});
-      trace->lines.push_back({"safe_right", TraceFrame::kImage, path->right,
-                              Rgb(0, 120, 255), 1});
-      trace->points.push_back({"lookahead", TraceFrame::kImage, lookahead,
-                               Rgb(0, 255, 0), 4});
+      trace->lines.push_back(
+          {"path", TraceFrame::kImage, path->points, Rgb(0, 200, 0), 2});
+      trace->lines.push_back(
+          {"safe_left", TraceFrame::kImage, path->left, Rgb(0, 120, 255), 1});
+      trace->lines.push_back(
+          {"safe_right", TraceFrame::kImage, path->right, Rgb(0, 120, 255), 1});
+      trace->points.push_back(
+          {"lookahead", TraceFrame::kImage, lookahead, Rgb(0, 255, 0), 4});
     }
   }
   // 7. Visual servoing.
   blocked_side_ = 0.0;
   mode_ = Mode::kServo;
-  const Action action =
-      servo_.Step(lambda, phi, o.dt, AlignmentPerYaw(context_.camera, frame_, aim));
+  const Action action = servo_.Step(
+      lambda, phi, o.dt, AlignmentPerYaw(context_.camera, frame_, aim));
   if (trace != nullptr) {
     trace->notes["mode"] = "servo";
     trace->scalars["phi"] = phi;

@@ -4,15 +4,15 @@
 #include <optional>
 #include <vector>
 
+#include "planners/motion/point_memory.h"
 #include "planners/planner.h"
-#include "planners/vision/mask_filter.h"
 #include "planners/povnav/free_space.h"
 #include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/planning_frame.h"
-#include "planners/motion/point_memory.h"
 #include "planners/povnav/safety_governor.h"
 #include "planners/povnav/servo.h"
+#include "planners/vision/mask_filter.h"
 
 namespace povbench {
 
@@ -42,12 +42,11 @@ class PovNavPlanner : public Planner {
   // The paper's pipeline; Act() passes its command through the governor.
   Action Decide(const Observation& observation, PlannerTrace* trace);
   Action Blocked(double theta, PlannerTrace* trace);
-  std::optional<Eigen::Vector2d> PredictPreviousHog(
-      const Observation& o) const;
+  std::optional<Eigen::Vector2d> PredictPreviousHog(const Observation& o) const;
   // The HOG candidates (indices into *pixels) of the variant.
-  std::vector<size_t> Candidates(double goal_angle,
-                                 const std::optional<Eigen::Vector2d>& previous,
-                                 std::vector<povnav::HorizonPixel>* pixels) const;
+  std::vector<size_t> Candidates(
+      double goal_angle, const std::optional<Eigen::Vector2d>& previous,
+      std::vector<povnav::HorizonPixel>* pixels) const;
   // The goal's pixel when it is in view and a body-wide corridor to it
   // lies on navigable ground (goal_corridor.h), within final_approach.
   std::optional<povnav::HorizonPixel> GoalInView(const Observation& o) const;
@@ -83,7 +82,7 @@ class PovNavPlanner : public Planner {
   povnav::VisualServo servo_;
   double min_hog_distance_;  // px: min_subgoal as a pixel distance.
   double lambda_stop_px_;
-  double lambda_free_px_;  // px: lambda0, the proximity of full speed.
+  double lambda_free_px_;      // px: lambda0, the proximity of full speed.
   double blocked_side_ = 0.0;  // +1 left, -1 right while turning blocked.
   Mode mode_ = Mode::kStopped;
   std::optional<Eigen::Vector2d> previous_hog_;  // Ground point in B.

@@ -35,8 +35,8 @@ GovernedAction GovernCommand(const Action& desired,
                              const GovernorConfig& config) {
   const double hx = 0.5 * robot.footprint.x() + config.margin;
   const double hy = 0.5 * robot.footprint.y() + config.margin;
-  const int steps =
-      std::max(1, static_cast<int>(std::lround(config.horizon / config.sim_dt)));
+  const int steps = std::max(
+      1, static_cast<int>(std::lround(config.horizon / config.sim_dt)));
   std::vector<motion::FootprintPose> poses(steps);
   std::vector<double> clearances;
   const auto safe = [&](const Action& a) {

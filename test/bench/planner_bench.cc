@@ -29,7 +29,8 @@ void PlannerAct(benchmark::State& state, const std::string& type,
   // previous tick.
   std::vector<std::unique_ptr<Planner>> planners;
   for (size_t i = 0; i < rec.frames.size(); ++i) {
-    planners.push_back(info.create(ResolveParams(info.params, params, "bench", "params"), context));
+    planners.push_back(info.create(
+        ResolveParams(info.params, params, "bench", "params"), context));
   }
   size_t i = 0;
   for (auto _ : state) {
@@ -54,7 +55,8 @@ void StageHorizon(benchmark::State& state) {
 void StageFreeSpace(benchmark::State& state) {
   const RecordedFrames& rec = Frames();
   std::vector<std::vector<int>> psis;
-  for (const auto& f : rec.frames) psis.push_back(VisualHorizon(f.mask));
+  for (const auto& f : rec.frames)
+    psis.push_back(VisualHorizon(f.mask));
   const povnav::RowClearance clearance =
       povnav::FootprintClearance(rec.camera, rec.robot.footprint.y(), 0.1);
   povnav::FreeSpace free;
@@ -68,10 +70,11 @@ void StageFreeSpace(benchmark::State& state) {
 
 void StagePareto(benchmark::State& state) {
   const RecordedFrames& rec = Frames();
-  const povnav::PlanningFrame frame =
-      povnav::PlanningFrame::BottomCentre(rec.camera.width(), rec.camera.height());
+  const povnav::PlanningFrame frame = povnav::PlanningFrame::BottomCentre(
+      rec.camera.width(), rec.camera.height());
   std::vector<std::vector<int>> psis;
-  for (const auto& f : rec.frames) psis.push_back(VisualHorizon(f.mask));
+  for (const auto& f : rec.frames)
+    psis.push_back(VisualHorizon(f.mask));
   size_t i = 0;
   for (auto _ : state) {
     const size_t k = i++ % psis.size();
@@ -81,18 +84,19 @@ void StagePareto(benchmark::State& state) {
     const auto pixels = povnav::HorizonPixels(psis[k], frame, pog.angle);
     std::vector<povnav::Objectives> objectives;
     objectives.reserve(pixels.size());
-    for (const auto& p : pixels) objectives.push_back({p.f1, p.f2});
+    for (const auto& p : pixels)
+      objectives.push_back({p.f1, p.f2});
     benchmark::DoNotOptimize(povnav::ParetoOptimal(objectives).size());
   }
 }
 
 const bool kRegistered = [] {
   const nlohmann::json defaults = nlohmann::json::object();
-  benchmark::RegisterBenchmark("BM_PovNavAct/640x480", PlannerAct, std::string("povnav"),
-                               defaults)
+  benchmark::RegisterBenchmark("BM_PovNavAct/640x480", PlannerAct,
+                               std::string("povnav"), defaults)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("BM_IdwaAct/640x480", PlannerAct, std::string("idwa"),
-                               defaults)
+  benchmark::RegisterBenchmark("BM_IdwaAct/640x480", PlannerAct,
+                               std::string("idwa"), defaults)
       ->Unit(benchmark::kMicrosecond);
   // What the out-of-view memory and the mask filter cost.
   benchmark::RegisterBenchmark("BM_PovNavAct/640x480/no_memory", PlannerAct,
@@ -100,7 +104,8 @@ const bool kRegistered = [] {
                                nlohmann::json{{"safety_memory", 0}})
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_PovNavAct/640x480/mask_median_2", PlannerAct,
-                               std::string("povnav"), nlohmann::json{{"mask_median", 2}})
+                               std::string("povnav"),
+                               nlohmann::json{{"mask_median", 2}})
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_PovNavStage/horizon", StageHorizon)
       ->Unit(benchmark::kMicrosecond);

@@ -1,10 +1,11 @@
 // The CI gate on hand-made reports.
+#include "harness/gate.h"
+
 #include <cmath>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "harness/gate.h"
 #include "harness/report.h"
 
 namespace povbench {
@@ -61,8 +62,12 @@ TEST(Gate, FailsASuccessDropOfTwentyPoints) {
   const GateResult g = Gate(base, worse, GateRules{}, "r.json");
   EXPECT_FALSE(g.passed);
   const std::string text = FormatGate(g);
-  EXPECT_THAT(text, HasSubstr("| **FAIL** | e2 | p | success rate | 0.800 | 0.600 | >= 0.700 |"));
-  EXPECT_THAT(text, HasSubstr("| **FAIL** | e2 | p | collisions | 0 | 2 | <= 0 |"));
+  EXPECT_THAT(
+      text,
+      HasSubstr(
+          "| **FAIL** | e2 | p | success rate | 0.800 | 0.600 | >= 0.700 |"));
+  EXPECT_THAT(text,
+              HasSubstr("| **FAIL** | e2 | p | collisions | 0 | 2 | <= 0 |"));
   EXPECT_THAT(text, HasSubstr("| pass | e1 | p | success rate |"));
   EXPECT_THAT(text, HasSubstr("gate FAILED"));
 }
@@ -133,7 +138,8 @@ TEST(Gate, PairedDropByMcNemarAndRulesOff) {
   EXPECT_FALSE(g.passed);  // ... but McNemar still catches it.
   bool mcnemar_failed = false;
   for (const GateCheck& c : g.checks) {
-    mcnemar_failed = mcnemar_failed || (!c.passed && c.rule == "paired drop (McNemar)");
+    mcnemar_failed =
+        mcnemar_failed || (!c.passed && c.rule == "paired drop (McNemar)");
     EXPECT_NE(c.rule, "SPL");
   }
   EXPECT_TRUE(mcnemar_failed);

@@ -1,9 +1,5 @@
 // The run: determinism across jobs, shards and resumes; planners that fail;
 // bad input.
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,13 +14,17 @@
 #include "harness/runner.h"
 #include "harness/suite.h"
 #include "test/test_support.h"
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace povbench {
 namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kTiny = testing::SourcePath("test/harness/data/tiny_suite.json");
+const std::string kTiny =
+    testing::SourcePath("test/harness/data/tiny_suite.json");
 
 // The episodes without what depends on the machine (compute times).
 nlohmann::json Deterministic(const Report& report) {
@@ -41,7 +41,8 @@ nlohmann::json Deterministic(const Report& report) {
 }
 
 Report RunCli(const std::string& out, const std::string& extra) {
-  const auto r = testing::RunPovbench("run " + kTiny + " --quiet --out " + out + " " + extra);
+  const auto r = testing::RunPovbench("run " + kTiny + " --quiet --out " + out +
+                                      " " + extra);
   EXPECT_EQ(r.status, 0) << r.err;
   return ReadReport(out);
 }
@@ -65,7 +66,8 @@ TEST(Run, ThreeShardsMergedEqualTheWholeRun) {
     EXPECT_EQ(part.episodes.size(), 4u);
     parts += " " + dir + "/part" + std::to_string(i) + ".json";
   }
-  const auto merged = testing::RunPovbench("merge --out " + dir + "/merged.json" + parts);
+  const auto merged =
+      testing::RunPovbench("merge --out " + dir + "/merged.json" + parts);
   ASSERT_EQ(merged.status, 0) << merged.err;
   const Report m = ReadReport(dir + "/merged.json");
   EXPECT_EQ(Deterministic(m), Deterministic(whole));
@@ -161,9 +163,10 @@ class ReturnsNan : public Planner {
 TEST(Run, FailingPlannersEndTheirOwnEpisodesOnly) {
   PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   auto add = [&](const std::string& type, auto make) {
-    registry.Add({type, "test", {}, [make](const ParamValues&, const PlannerContext&) {
-                    return make();
-                  }});
+    registry.Add(
+        {type, "test", {}, [make](const ParamValues&, const PlannerContext&) {
+           return make();
+         }});
   };
   add("throws", [] { return std::unique_ptr<Planner>(new ThrowsOnTenth); });
   add("nan", [] { return std::unique_ptr<Planner>(new ReturnsNan); });
@@ -173,10 +176,13 @@ TEST(Run, FailingPlannersEndTheirOwnEpisodesOnly) {
       {"schema", "povbench.suite/1"},
       {"name", "failing"},
       {"scenarios", {testing::SourcePath("scenarios/env1.json")}},
-      {"planners", {{{"name", "throws"}, {"type", "throws"}},
-                    {{"name", "nan"}, {"type", "nan"}},
-                    {{"name", "dwa-full"}, {"type", "dwa"}}}},
-      {"overrides", {{"episodes", {{"pairs", 2}}}}}}.dump();
+      {"planners",
+       {{{"name", "throws"}, {"type", "throws"}},
+        {{"name", "nan"}, {"type", "nan"}},
+        {{"name", "dwa-full"}, {"type", "dwa"}}}},
+      {"overrides",
+       {{"episodes",
+         {{"pairs", 2}}}}}}.dump();
   const Suite suite = LoadSuiteOrScenario(file, registry);
   RunOptions options;
   options.out = dir + "/report.json";
@@ -209,17 +215,19 @@ TEST(Run, BadInputExitsTwoAndLeavesTheReport) {
     std::ofstream(dir + "/" + name) << text;
     return dir + "/" + name;
   };
-  nlohmann::json suite = {{"schema", "povbench.suite/1"},
-                          {"name", "bad"},
-                          {"scenarios", {testing::SourcePath("scenarios/env1.json")}},
-                          {"planners", {{{"name", "p"}, {"type", "povnav"}}}}};
+  nlohmann::json suite = {
+      {"schema", "povbench.suite/1"},
+      {"name", "bad"},
+      {"scenarios", {testing::SourcePath("scenarios/env1.json")}},
+      {"planners", {{{"name", "p"}, {"type", "povnav"}}}}};
   nlohmann::json unknown_planner = suite;
   unknown_planner["planners"][0]["type"] = "astar";
   nlohmann::json unknown_param = suite;
   unknown_param["planners"][0]["params"] = {{"w9", 1}};
   nlohmann::json missing_scenario = suite;
   missing_scenario["scenarios"] = {"nowhere/env9.json"};
-  nlohmann::json other_report = {{"schema", "other.report/2"}, {"episodes", nlohmann::json::array()}};
+  nlohmann::json other_report = {{"schema", "other.report/2"},
+                                 {"episodes", nlohmann::json::array()}};
   struct Case {
     std::string arguments;
     std::string expected;
@@ -227,15 +235,18 @@ TEST(Run, BadInputExitsTwoAndLeavesTheReport) {
   const std::string out = " --out " + report;
   const std::vector<Case> cases = {
       {"run " + dir + "/missing.json" + out, "missing.json: cannot open file"},
-      {"run " + write("malformed.json", "{\"schema\": ") + out, "malformed.json: line 1"},
+      {"run " + write("malformed.json", "{\"schema\": ") + out,
+       "malformed.json: line 1"},
       {"run " + write("planner.json", unknown_planner.dump()) + out,
        "planners[0].type: unknown planner \"astar\""},
       {"run " + write("param.json", unknown_param.dump()) + out,
        "planners[0].params.w9: unknown parameter \"w9\""},
       {"run " + write("scenario.json", missing_scenario.dump()) + out,
        "scenarios[0]: scenario file not found"},
-      {"run " + kTiny + " --shard 3/2" + out, "--shard: expected i/N with 1 <= i <= N"},
-      {"run " + kTiny + " --planners nobody" + out, "--planners: no planner variant named"},
+      {"run " + kTiny + " --shard 3/2" + out,
+       "--shard: expected i/N with 1 <= i <= N"},
+      {"run " + kTiny + " --planners nobody" + out,
+       "--planners: no planner variant named"},
       {"merge" + out + " " + write("other.json", other_report.dump()),
        "other.json: schema: expected \"povbench.report/1\""},
   };
@@ -245,7 +256,8 @@ TEST(Run, BadInputExitsTwoAndLeavesTheReport) {
     EXPECT_THAT(r.err, HasSubstr(c.expected)) << c.arguments;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     std::ifstream in(report);
-    std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string content((std::istreambuf_iterator<char>(in)),
+                        std::istreambuf_iterator<char>());
     EXPECT_EQ(content, "{\"keep\": true}") << c.arguments;
   }
 }

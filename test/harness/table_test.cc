@@ -1,12 +1,13 @@
 // Tables from a hand-made report against golden files, and the numbers in
 // them checked by hand.
+#include "harness/table.h"
+
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "harness/report.h"
-#include "harness/table.h"
 #include "test/test_support.h"
 
 namespace povbench {
@@ -57,8 +58,10 @@ TEST(Table, NumbersByHand) {
 
 TEST(Table, WideLayoutAndSideBySideReports) {
   const Report report = ReadReport(kData + "hand_report.json");
-  const std::string wide = FormatTables(report, TableFormat::kMarkdown, TableLayout::kWide);
-  EXPECT_NE(wide.find("| a | 0.75 (4) | **0.705** |"), std::string::npos) << wide;
+  const std::string wide =
+      FormatTables(report, TableFormat::kMarkdown, TableLayout::kWide);
+  EXPECT_NE(wide.find("| a | 0.75 (4) | **0.705** |"), std::string::npos)
+      << wide;
   const Report both = CombineReports({report, report}, {"old", "new"});
   const std::string table = FormatTables(both, TableFormat::kCsv);
   EXPECT_NE(table.find("s1,a@old,4,"), std::string::npos) << table;
@@ -89,7 +92,8 @@ TEST(Table, OffNavigableAndBarnColumnsWhenTheReportHasThem) {
       {{{"class", "road"}, {"polygon", {{0, 0}, {1, 0}, {1, 1}}}}});
   Summarize(&report);
   const std::string table = FormatTables(report, TableFormat::kMarkdown);
-  EXPECT_NE(table.find("| Compute p50/p95 ms | Off-nav m | BARN score |"), std::string::npos)
+  EXPECT_NE(table.find("| Compute p50/p95 ms | Off-nav m | BARN score |"),
+            std::string::npos)
       << table;
   // Fewer metres off is best, a higher BARN score is best.
   EXPECT_NE(table.find("| **0.15** | **0.250** |"), std::string::npos) << table;

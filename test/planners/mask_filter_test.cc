@@ -1,11 +1,12 @@
 // The optional median filter on the mask, against hand-made masks.
+#include "planners/vision/mask_filter.h"
+
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
 #include "planners/vision/horizon.h"
-#include "planners/vision/mask_filter.h"
 
 namespace povbench {
 namespace {

@@ -9,12 +9,12 @@
 #include "planners/povnav/free_space.h"
 #include "planners/povnav/goal_corridor.h"
 #include "planners/povnav/hog.h"
-#include "planners/vision/horizon.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/pareto.h"
 #include "planners/povnav/pog.h"
 #include "planners/povnav/servo.h"
 #include "planners/povnav/visual_path.h"
+#include "planners/vision/horizon.h"
 #include "world/camera_model.h"
 
 namespace povbench::povnav {
@@ -111,10 +111,9 @@ TEST(Pog, ContinuousAndFiniteOverEveryBearing) {
     const double theta = -kPi + 2 * kPi * i / 100000;
     const Vector2d p = PogImage(theta);
     ASSERT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()));
-    const bool on_border = std::abs(p.x()) < 1e-9 ||
-                           std::abs(p.x() - 640) < 1e-9 ||
-                           std::abs(p.y()) < 1e-9 ||
-                           std::abs(p.y() - 480) < 1e-9;
+    const bool on_border =
+        std::abs(p.x()) < 1e-9 || std::abs(p.x() - 640) < 1e-9 ||
+        std::abs(p.y()) < 1e-9 || std::abs(p.y() - 480) < 1e-9;
     ASSERT_TRUE(on_border) << theta;
     // Adjacent bearings map to nearby border points (no jumps).
     ASSERT_LT((p - previous).norm(), 1.0) << theta;
@@ -136,7 +135,8 @@ std::vector<size_t> BruteForcePareto(const std::vector<Objectives>& points) {
   for (size_t i = 0; i < points.size(); ++i) {
     bool dominated = false;
     for (size_t j = 0; j < points.size() && !dominated; ++j) {
-      dominated = points[j].f1 <= points[i].f1 && points[j].f2 >= points[i].f2 &&
+      dominated = points[j].f1 <= points[i].f1 &&
+                  points[j].f2 >= points[i].f2 &&
                   (points[j].f1 < points[i].f1 || points[j].f2 > points[i].f2);
     }
     if (!dominated) {
@@ -178,7 +178,8 @@ TEST(Hog, TheWeightsDecide) {
   const Vector2d pog(480, 100);
   const double goal = std::atan2(100.0, 480.0);
   std::vector<HorizonPixel> pixels;
-  for (const Vector2d& p : {Vector2d(300, 0), Vector2d(470, 200), Vector2d(200, 40)}) {
+  for (const Vector2d& p :
+       {Vector2d(300, 0), Vector2d(470, 200), Vector2d(200, 40)}) {
     HorizonPixel h;
     h.p = p;
     h.f1 = std::abs(std::atan2(p.y(), p.x()) - goal);
@@ -193,7 +194,8 @@ TEST(Hog, TheWeightsDecide) {
                                std::pair{10.0, 1.0}, std::pair{0.0, 1.0}}) {
     size_t expected = 0;
     for (size_t i : all) {
-      if (cost(i, w1, w2) < cost(expected, w1, w2)) expected = i;
+      if (cost(i, w1, w2) < cost(expected, w1, w2))
+        expected = i;
     }
     EXPECT_EQ(SelectHog(pixels, all, pog, 800.0, {w1, w2}), expected)
         << w1 << " " << w2;
@@ -243,14 +245,16 @@ TEST(VisualPath, BendsAroundABlockAndKeepsTheFootprintClear) {
     // and the footprint alone stays inside the image.
     ASSERT_GE(c - clearance.body[v], 0) << "row " << v;
     ASSERT_LE(c + clearance.body[v], 639) << "row " << v;
-    for (int u = std::max(0, c - half[v]); u <= std::min(639, c + half[v]); ++u) {
+    for (int u = std::max(0, c - half[v]); u <= std::min(639, c + half[v]);
+         ++u) {
       ASSERT_EQ(in.at<uint8_t>(v, u), 255) << "row " << v << " col " << u;
     }
     if (i > 0) {
       ASSERT_LE(std::abs(c - path->columns[i - 1]), 3);
     }
     // The straight line from p^s to the HOG would cross the block.
-    const double straight = 320 + (120.5 - 320) * (480 - (v + 0.5)) / (480 - 200.5);
+    const double straight =
+        320 + (120.5 - 320) * (480 - (v + 0.5)) / (480 - 200.5);
     bent = bent || std::abs(c - straight) > 20;
   }
   EXPECT_TRUE(bent);
@@ -290,7 +294,8 @@ TEST(GoalCorridor, ClearBlockedAndAtTheBorders) {
   // Above the horizon is not ground, nor is a goal outside the image.
   EXPECT_FALSE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 10, 19));
   EXPECT_FALSE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 40, 30));
-  EXPECT_FALSE(CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 10, kHeight));
+  EXPECT_FALSE(
+      CorridorOnNavigableGround(psi, kHeight, half2, 20.0, 10, kHeight));
   // A post over columns 14..16 standing up to row 89. At row 89 the centre
   // is 20 - 10/69 * 9.5 = 18.62, so the corridor spans columns 16..20 and
   // meets it, though the goal pixel itself is on open ground.
@@ -336,10 +341,12 @@ TEST(Features, AlignmentOfTheLookaheadPoint) {
   }
   // Row 300: column 320 + 179 / 4 = 364; p = (480 - 300.5, 320 - 364.5).
   Vector2d at;
-  EXPECT_NEAR(Alignment(path, frame, 300, nullptr, &at), std::atan2(-44.5, 179.5), 1e-12);
+  EXPECT_NEAR(Alignment(path, frame, 300, nullptr, &at),
+              std::atan2(-44.5, 179.5), 1e-12);
   EXPECT_EQ(at, Vector2d(364.5, 300.5));
   // A look-ahead above the HOG falls back to the HOG (row 200, col 389).
-  EXPECT_NEAR(Alignment(path, frame, 100), std::atan2(320 - 389.5, 279.5), 1e-12);
+  EXPECT_NEAR(Alignment(path, frame, 100), std::atan2(320 - 389.5, 279.5),
+              1e-12);
 }
 
 TEST(Servo, OutputsAtKnownErrors) {
@@ -393,9 +400,9 @@ TEST(PovNav, ActsOnEveryBearingWithoutFaults) {
   const double corner = std::atan(320.0 / 480.0);
   for (const char* variant : {"full", "no_pareto", "pog", "hog_direct"}) {
     for (const cv::Mat& mask : masks) {
-      PovNavPlanner planner(
-          ResolveParams(PovNavPlanner::Params(), {{"variant", variant}}, "t", "p"),
-          context);
+      PovNavPlanner planner(ResolveParams(PovNavPlanner::Params(),
+                                          {{"variant", variant}}, "t", "p"),
+                            context);
       for (double theta : {0.0, 10 * pi / 180, -10 * pi / 180, corner, -corner,
                            pi / 2, -pi / 2, 3 * pi / 4, -3 * pi / 4, pi, -pi}) {
         Observation o;

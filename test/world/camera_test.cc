@@ -79,7 +79,8 @@ int LowestRowOf(const cv::Mat& labels, int u, uint8_t id) {
   return -1;
 }
 
-class WallAhead : public ::testing::TestWithParam<std::tuple<double, double>> {};
+class WallAhead : public ::testing::TestWithParam<std::tuple<double, double>> {
+};
 
 TEST_P(WallAhead, StartsAtThePredictedRowWithThePredictedDepth) {
   const auto [d, pitch] = GetParam();
@@ -149,7 +150,8 @@ TEST(Camera, OffAxisCylinderSpansThePredictedColumns) {
   int last = -1;
   for (int u = 0; u < 640; ++u) {
     if (view.frame.labels.at<uint8_t>(240, u) == kTree) {
-      if (first < 0) first = u;
+      if (first < 0)
+        first = u;
       last = u;
     }
   }
@@ -206,14 +208,16 @@ TEST(Camera, TerrainStripShowsAtThePredictedRows) {
   int bottom = -1;
   for (int v = 0; v < 480; ++v) {
     if (view.frame.labels.at<uint8_t>(v, 320) == kRoad) {
-      if (top < 0) top = v;
+      if (top < 0)
+        top = v;
       bottom = v;
     }
   }
   ASSERT_GE(top, 0);
   EXPECT_NEAR(top, far_row, 1.0);
   EXPECT_NEAR(bottom + 1.0, near_row, 1.0);
-  const cv::Mat mask = NavigabilityMask(view.frame.labels, view.scenario.navigable);
+  const cv::Mat mask =
+      NavigabilityMask(view.frame.labels, view.scenario.navigable);
   EXPECT_EQ(mask.at<uint8_t>(top, 320), 255);
   EXPECT_EQ(mask.at<uint8_t>(0, 320), 0) << "sky is never navigable";
 }
@@ -263,7 +267,8 @@ TEST(Camera, SkyAboveAndGroundBelowInAnOpenField) {
   const double fy = FocalFromFov(640, 69.4);
   const double below = 10.0 * kPi / 180 + std::atan((479.5 - 240) / fy);
   const double ahead = kH / std::tan(below);
-  const double depth = std::hypot(ahead, kH) * std::cos(std::atan((479.5 - 240) / fy));
+  const double depth =
+      std::hypot(ahead, kH) * std::cos(std::atan((479.5 - 240) / fy));
   EXPECT_NEAR(view.frame.depth.at<float>(479, 320), depth, 2e-3);
 }
 
