@@ -188,8 +188,15 @@ nlohmann::json ToJson(const EpisodeResult& r) {
   }
   if (!r.trajectory.empty()) {
     nlohmann::json t = nlohmann::json::array();
+    // Rounded to 0.1 mm, 1e-5 rad and 1 ms: enough for every plot and
+    // render, and a paper suite's trajectories fit in a third of the bytes
+    // that 17 significant digits take.
+    // Dividing by the scale (not multiplying by its inverse) gives the
+    // double nearest the decimal, which prints short.
+    const auto round = [](double x, double scale) { return std::round(x * scale) / scale; };
     for (const TrajectorySample& s : r.trajectory) {
-      t.push_back({s.t, s.x, s.y, s.yaw, s.v, s.omega});
+      t.push_back({round(s.t, 1e3), round(s.x, 1e4), round(s.y, 1e4),
+                   round(s.yaw, 1e5), round(s.v, 1e4), round(s.omega, 1e4)});
     }
     j["trajectory"] = std::move(t);
   }

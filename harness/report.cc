@@ -354,7 +354,13 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
 }
 
 void WriteReport(const std::string& path, const Report& report) {
-  WriteFileAtomically(path, ToJson(report).dump(1) + "\n");
+  // Indented for people to read and diff; but trajectories, one number a
+  // line, would triple the size of a paper suite's report, so a report
+  // that holds them is written compact.
+  const bool trajectories =
+      std::any_of(report.episodes.begin(), report.episodes.end(),
+                  [](const EpisodeResult& e) { return !e.trajectory.empty(); });
+  WriteFileAtomically(path, ToJson(report).dump(trajectories ? -1 : 1) + "\n");
 }
 
 }  // namespace povbench
