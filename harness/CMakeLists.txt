@@ -2,6 +2,7 @@
 # povbench command line. Wires world/ and planners/ together.
 add_library(povbench_harness
   cli_args.cc
+  fixed_text.cc
   interrupt.cc
   noise_spec.cc
   progress.cc

@@ -6,6 +6,7 @@
 
 #include "common/input_error.h"
 #include "common/json_node.h"
+#include "harness/fixed_text.h"
 #include "harness/stats.h"
 
 namespace povbench {
@@ -35,14 +36,6 @@ GateRules ReadGateRules(const std::string& file) {
 }
 
 namespace {
-
-std::string Fixed(double x, int digits) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << x;
-  return out.str();
-}
 
 // Paired success counts of a planner in one scenario (or all) between the
 // two reports: pairs only the baseline completed, and only the current.

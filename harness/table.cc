@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "harness/fixed_text.h"
 
 namespace povbench {
 
@@ -32,14 +33,6 @@ TableLayout ParseTableLayout(const std::string& text) {
 }
 
 namespace {
-
-std::string Fixed(double x, int digits) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << x;
-  return out.str();
-}
 
 std::string PValue(double p) {
   if (p < 0.001) {

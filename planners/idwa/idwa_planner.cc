@@ -59,8 +59,7 @@ Action IdwaPlanner::Act(const Observation& o, PlannerTrace* trace) {
   std::vector<Eigen::Vector2d> points =
       idwa::ImageObstaclePoints(psi_, o.depth, context_.camera);
   memory_.Update(o.v, o.omega, o.dt, points, context_.camera);
-  const std::vector<Eigen::Vector2d> remembered = memory_.OutOfView();
-  points.insert(points.end(), remembered.begin(), remembered.end());
+  memory_.AppendOutOfView(&points);
   const motion::PointObstacleField field(std::move(points));
   const dwa::DwaDecision decision =
       dwa::Decide(config_, o.robot, o.v, o.omega, o.dt, o.goal_body,

@@ -9,19 +9,25 @@
 
 namespace povbench::motion {
 
-namespace {
-constexpr double kEdge = 0.5;  // px
-}  // namespace
-
 using Eigen::Vector2d;
+
+namespace {
+
+constexpr double kEdge = 0.5;  // px
+
+// A point's coordinates in the frame of `end` (a pose in the old frame).
+Vector2d InFrameOf(const FootprintPose& end, const Vector2d& p) {
+  const double c = std::cos(end.yaw), s = std::sin(end.yaw);
+  const Vector2d d = p - Vector2d(end.x, end.y);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
+}  // namespace
 
 Vector2d CarryPoint(const Vector2d& p, double v, double omega, double dt) {
   // The body drove the unicycle arc (v, omega) for dt: the point's
   // coordinates relative to the arc's end pose.
-  const FootprintPose end = ArcPose(v, omega, dt);
-  const Vector2d d = p - Vector2d(end.x, end.y);
-  return {std::cos(end.yaw) * d.x() + std::sin(end.yaw) * d.y(),
-          -std::sin(end.yaw) * d.x() + std::cos(end.yaw) * d.y()};
+  return InFrameOf(ArcPose(v, omega, dt), p);
 }
 
 void PointMemory::Update(double v, double omega, double dt,
@@ -33,11 +39,8 @@ void PointMemory::Update(double v, double omega, double dt,
   carried.reserve(points_.size());
   // The same motion for every point: the arc's end pose once.
   const FootprintPose end = ArcPose(v, omega, dt);
-  const double c = std::cos(end.yaw), s = std::sin(end.yaw);
   for (auto it = points_.rbegin(); it != points_.rend(); ++it) {
-    const Vector2d d = it->p - Vector2d(end.x, end.y);
-    Remembered next{{c * d.x() + s * d.y(), -s * d.x() + c * d.y()},
-                    it->age + dt};
+    Remembered next{InFrameOf(end, it->p), it->age + dt};
     if (next.age > lifetime_ || next.p.norm() > range_) {
       continue;
     }
@@ -74,14 +77,17 @@ void PointMemory::Update(double v, double omega, double dt,
   }
 }
 
-std::vector<Vector2d> PointMemory::OutOfView() const {
-  std::vector<Vector2d> out;
-  out.reserve(points_.size());
+void PointMemory::AppendOutOfView(std::vector<Vector2d>* points) const {
   for (const Remembered& r : points_) {
     if (r.age > 0.0) {
-      out.push_back(r.p);
+      points->push_back(r.p);
     }
   }
+}
+
+std::vector<Vector2d> PointMemory::OutOfView() const {
+  std::vector<Vector2d> out;
+  AppendOutOfView(&out);
   return out;
 }
 

@@ -33,6 +33,8 @@ class PointMemory {
 
   // The remembered points out of view (not including this frame's).
   std::vector<Eigen::Vector2d> OutOfView() const;
+  // The same, appended to `points` (this frame's, for an obstacle field).
+  void AppendOutOfView(std::vector<Eigen::Vector2d>* points) const;
 
   void Clear() { points_.clear(); }
 

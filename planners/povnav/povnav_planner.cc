@@ -164,7 +164,7 @@ PlannerNeeds PovNavPlanner::needs() const {
   return n;
 }
 
-std::optional<HorizonPixel> PovNavPlanner::GoalInView(
+std::optional<PovNavPlanner::GoalSighting> PovNavPlanner::GoalInView(
     const Observation& o) const {
   const auto pixel = context_.camera.ProjectGround(o.goal_body);
   if (!pixel || o.goal_body.norm() > final_approach_m_) {
@@ -180,16 +180,10 @@ std::optional<HorizonPixel> PovNavPlanner::GoalInView(
                                  frame_.u_s, u, v)) {
     return std::nullopt;
   }
-  HorizonPixel goal;
-  goal.u = u;
-  goal.v = v;
-  goal.p = frame_.FromPixel(u, v);
-  goal.f1 = 0.0;
-  goal.f2 = Distance(goal.p);
-  return goal;
+  return GoalSighting{u, v, pixel->y() >= frame_.height};
 }
 
-Action PovNavPlanner::FinalApproach(const HorizonPixel& goal, double theta,
+Action PovNavPlanner::FinalApproach(const GoalSighting& goal, double theta,
                                     const Observation& o, PlannerTrace* trace) {
   // The corridor is clear ground, so the horizon's proximity (a wall the
   // goal sits in front of) must not stop the robot short of the goal; the
@@ -201,11 +195,10 @@ Action PovNavPlanner::FinalApproach(const HorizonPixel& goal, double theta,
   // A goal in the blind zone below the image has no pixel to align with
   // (the bottom-row pixel standing in for it lies almost beside p^s, at
   // phi near +-pi/2): steer by its bearing instead, one radian per radian.
-  const auto pixel = context_.camera.ProjectGround(o.goal_body);
-  const bool blind = pixel && pixel->y() >= frame_.height;
-  const double phi = blind ? theta : PlanningAngle(goal.p);
+  const double phi =
+      goal.blind ? theta : PlanningAngle(frame_.FromPixel(goal.u, goal.v));
   const double phi_per_yaw =
-      blind ? 1.0 : AlignmentPerYaw(context_.camera, frame_, aim);
+      goal.blind ? 1.0 : AlignmentPerYaw(context_.camera, frame_, aim);
   if (trace != nullptr) {
     trace->notes["mode"] = "final_approach";
     trace->points.push_back(
@@ -285,11 +278,8 @@ std::optional<Vector2d> PovNavPlanner::PredictPreviousHog(
   }
   // Where last tick's HOG (a ground point in B) is now, after moving at the
   // measured velocity for one control period.
-  const double turn = o.omega * o.dt;
-  const Vector2d moved = *previous_hog_ - Vector2d(o.v * o.dt, 0.0);
-  const Vector2d now(std::cos(turn) * moved.x() + std::sin(turn) * moved.y(),
-                     -std::sin(turn) * moved.x() + std::cos(turn) * moved.y());
-  const auto pixel = context_.camera.ProjectGround(now);
+  const auto pixel = context_.camera.ProjectGround(
+      motion::CarryPoint(*previous_hog_, o.v, o.omega, o.dt));
   if (!pixel) {
     return std::nullopt;
   }
@@ -487,8 +477,7 @@ Action PovNavPlanner::Act(const Observation& o, PlannerTrace* trace) {
   if (desired.v == 0.0 && desired.omega == 0.0) {
     return desired;
   }
-  const std::vector<Vector2d> remembered = memory_.OutOfView();
-  points.insert(points.end(), remembered.begin(), remembered.end());
+  memory_.AppendOutOfView(&points);
   const motion::PointObstacleField horizon(std::move(points));
   const GovernedAction governed =
       GovernCommand(desired, horizon, o.robot, o.dt, governor_);

@@ -47,10 +47,16 @@ class PovNavPlanner : public Planner {
   std::vector<size_t> Candidates(
       double goal_angle, const std::optional<Eigen::Vector2d>& previous,
       std::vector<povnav::HorizonPixel>* pixels) const;
-  // The goal's pixel when it is in view and a body-wide corridor to it
-  // lies on navigable ground (goal_corridor.h), within final_approach.
-  std::optional<povnav::HorizonPixel> GoalInView(const Observation& o) const;
-  Action FinalApproach(const povnav::HorizonPixel& goal, double theta,
+  // The goal's pixel (on the bottom row when the goal is in the blind zone
+  // below the image) when a body-wide corridor to it lies on navigable
+  // ground (goal_corridor.h), within final_approach.
+  struct GoalSighting {
+    int u = 0;
+    int v = 0;
+    bool blind = false;  // Below the image: the pixel only stands in for it.
+  };
+  std::optional<GoalSighting> GoalInView(const Observation& o) const;
+  Action FinalApproach(const GoalSighting& goal, double theta,
                        const Observation& o, PlannerTrace* trace);
   bool FarEnough(const Eigen::Vector2d& p,
                  const std::optional<Eigen::Vector2d>& previous) const;
