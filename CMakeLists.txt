@@ -2,8 +2,9 @@ cmake_minimum_required(VERSION 3.22)
 project(povbench VERSION 0.1.0 LANGUAGES C CXX)
 
 # povbench: a benchmark harness for mapless visual navigation.
-# Layout (see README): common/ world/ planners/ harness/ test/, one library
-# target per folder, every dependency from Debian packages via find_package.
+# Layout (docs/architecture.md): common/ -> world/ -> planners/ -> engine/,
+# report/ (plain data), render/, app/ (the command line); one library per
+# folder, every dependency from Debian packages via find_package.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -59,7 +60,10 @@ add_custom_target(povbench_build_info ALL
 add_subdirectory(common)
 add_subdirectory(world)
 add_subdirectory(planners)
-add_subdirectory(harness)
+add_subdirectory(report)
+add_subdirectory(engine)
+add_subdirectory(render)
+add_subdirectory(app)
 
 if(POVBENCH_BUILD_TESTS OR POVBENCH_BUILD_BENCHMARKS)
   enable_testing()

@@ -1,6 +1,8 @@
-# Small pieces every folder uses: input errors, strict JSON reading and
-# reproducible random streams. Knows nothing of Box2D or planners.
+# Small pieces every folder uses: input errors, strict JSON reading,
+# reproducible random streams and numbers formatted for people. Knows
+# nothing of Box2D, OpenCV or planners.
 add_library(povbench_common
+  fixed_text.cc
   input_error.cc
   json_node.cc
   random.cc)

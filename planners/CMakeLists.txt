@@ -1,12 +1,12 @@
-# Planners: the interface (observation, action, trace, parameters), one
-# library per planner folder, and the registry with the built-in table and
-# the plugin loader. Knows the camera model of world/, never Box2D.
-add_library(povbench_planner_api params.cc)
+# Planners: api/ (observation, action, trace, parameters: what a planner
+# sees), one library per planner folder, and registry/ (the built-in table
+# and the plugin loader). Knows the camera model and the geometry of
+# world/, never Box2D or the simulation.
+add_library(povbench_planner_api api/params.cc)
 target_include_directories(povbench_planner_api PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_planner_api PUBLIC povbench_common
-  opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json)
-# Planners link the camera model of world/, never the Box2D world.
-target_link_libraries(povbench_planner_api PUBLIC povbench_camera_model)
+  povbench_geometry povbench_camera_model opencv_core Eigen3::Eigen
+  nlohmann_json::nlohmann_json)
 
 add_subdirectory(vision)
 add_subdirectory(motion)
@@ -15,6 +15,7 @@ add_subdirectory(dwa)
 add_subdirectory(idwa)
 add_subdirectory(examples)
 
-add_library(povbench_planners builtin_planners.cc plugin_loader.cc registry.cc)
+add_library(povbench_planners registry/builtin_planners.cc
+  registry/plugin_loader.cc registry/registry.cc)
 target_link_libraries(povbench_planners PUBLIC povbench_planner_api
   povbench_povnav povbench_dwa povbench_idwa ${CMAKE_DL_LIBS})

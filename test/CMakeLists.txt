@@ -2,27 +2,43 @@
 # binary. Both are built by scripts/test; ctest runs every test.
 find_package(GTest REQUIRED)
 
-file(GLOB_RECURSE POVBENCH_TEST_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/common/*_test.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/*_test.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/*_test.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/harness/*_test.cc)
-
 if(POVBENCH_BUILD_TESTS)
-  add_executable(povbench-tests ${POVBENCH_TEST_SOURCES} test_support.cc)
-  target_include_directories(povbench-tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(povbench-tests PRIVATE povbench_harness
-    GTest::gtest GTest::gtest_main GTest::gmock)
-  # A plugin of another ABI version, for the plugin loader's test.
-  add_library(povbench_bad_abi_plugin SHARED planners/bad_abi_plugin.cc)
-  target_compile_definitions(povbench-tests PRIVATE
+  include(GoogleTest)
+  # Helpers every test binary shares: scenarios from JSON, test episodes,
+  # running the povbench binary.
+  add_library(povbench_test_support STATIC test_support.cc)
+  target_include_directories(povbench_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(povbench_test_support PUBLIC povbench_engine
+    GTest::gtest GTest::gmock)
+  target_compile_definitions(povbench_test_support PUBLIC
     POVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POVBENCH_BINARY="$<TARGET_FILE:povbench>"
     POVBENCH_PLUGIN_PATH="$<TARGET_FILE:povbench_goal_seeker>"
     POVBENCH_BAD_PLUGIN_PATH="$<TARGET_FILE:povbench_bad_abi_plugin>")
-  add_dependencies(povbench-tests povbench povbench_goal_seeker
-    povbench_bad_abi_plugin)
-  set_target_properties(povbench-tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  # A plugin of another ABI version, for the plugin loader's test.
+  add_library(povbench_bad_abi_plugin SHARED planners/registry/bad_abi_plugin.cc)
+
+  # One test binary per library, its tests laid out like its sources.
+  function(povbench_test_binary name folder)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS
+      ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+    add_executable(${name} ${sources})
+    target_link_libraries(${name} PRIVATE povbench_test_support ${ARGN}
+      GTest::gtest_main)
+    add_dependencies(${name} povbench povbench_goal_seeker
+      povbench_bad_abi_plugin)
+    set_target_properties(${name} PROPERTIES
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endfunction()
+  povbench_test_binary(povbench-world-tests world)
+  povbench_test_binary(povbench-planners-tests planners)
+  povbench_test_binary(povbench-report-tests report)
+  povbench_test_binary(povbench-engine-tests engine)
+  povbench_test_binary(povbench-render-tests render povbench_render)
+  povbench_test_binary(povbench-app-tests app povbench_app)
+
   # POVNav's stages again under UBSan (with float division by zero trapped):
   # the POG and the other stages must not divide by zero anywhere. Built
   # from the sources with the sanitizer, beside the normal build.
@@ -30,9 +46,10 @@ if(POVBENCH_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR}/planners/povnav/*.cc
     ${PROJECT_SOURCE_DIR}/planners/vision/*.cc
     ${PROJECT_SOURCE_DIR}/planners/motion/*.cc
-    ${PROJECT_SOURCE_DIR}/planners/params.cc
-    ${PROJECT_SOURCE_DIR}/world/camera_model.cc)
-  add_executable(povbench-povnav-ubsan planners/povnav_stages_test.cc
+    ${PROJECT_SOURCE_DIR}/planners/api/params.cc
+    ${PROJECT_SOURCE_DIR}/world/sensors/camera_model.cc
+    ${PROJECT_SOURCE_DIR}/world/geometry/geometry.cc)
+  add_executable(povbench-povnav-ubsan planners/povnav/povnav_stages_test.cc
     ${POVBENCH_UBSAN_SOURCES})
   target_include_directories(povbench-povnav-ubsan PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(povbench-povnav-ubsan PRIVATE
@@ -43,10 +60,6 @@ if(POVBENCH_BUILD_TESTS)
     opencv_core opencv_imgproc Eigen3::Eigen GTest::gtest GTest::gtest_main)
   set_target_properties(povbench-povnav-ubsan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   add_test(NAME PovNavStagesUnderUbsan COMMAND povbench-povnav-ubsan)
-
-  include(GoogleTest)
-  gtest_discover_tests(povbench-tests DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
 if(POVBENCH_BUILD_BENCHMARKS)
@@ -55,7 +68,7 @@ if(POVBENCH_BUILD_BENCHMARKS)
     ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
   add_executable(povbench-bench ${POVBENCH_BENCH_SOURCES})
   target_include_directories(povbench-bench PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(povbench-bench PRIVATE povbench_harness
+  target_link_libraries(povbench-bench PRIVATE povbench_engine
     benchmark::benchmark)
   target_compile_definitions(povbench-bench PRIVATE
     POVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

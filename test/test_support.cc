@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness/episode.h"
-#include "planners/registry.h"
-#include "world/shortest_path.h"
+#include "engine/episode.h"
+#include "planners/registry/registry.h"
+#include "world/sim/shortest_path.h"
 
 namespace povbench::testing {
 

@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/episode_result.h"
-#include "world/scenario.h"
+#include "report/episode_result.h"
+#include "world/scenario/scenario.h"
 
 namespace povbench::testing {
 

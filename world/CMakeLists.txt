@@ -1,24 +1,34 @@
-# The simulated world: scenarios, Box2D physics, the ray-cast camera and the
-# reference shortest paths. Knows nothing of planners or the harness; the
-# only folder that includes Box2D.
-# The camera model is plain Eigen, so planners may link it without Box2D.
-add_library(povbench_camera_model camera_model.cc)
+# The simulated world, in layers: geometry/ (plain 2-D geometry, shapes and
+# the robot's spec), scenario/ (the scenario format and its generator),
+# sim/ (the Box2D world, terrain, shortest reference paths, pairs),
+# sensors/ (the camera model and renderer, segmentation and odometry
+# models) and import/ (Gazebo worlds). Knows nothing of planners or the
+# engine; the only folder that includes Box2D (in sim/ and sensors/).
+
+# Box2D-free pieces that planners may link: geometry and the camera model.
+add_library(povbench_geometry geometry/geometry.cc)
+target_include_directories(povbench_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(povbench_geometry PUBLIC Eigen3::Eigen)
+
+add_library(povbench_camera_model sensors/camera_model.cc)
 target_include_directories(povbench_camera_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_camera_model PUBLIC Eigen3::Eigen)
 
 add_library(povbench_world
-  camera_renderer.cc
-  gazebo_import.cc
-  geometry.cc
-  pairs.cc
-  poisson_disk.cc
-  scenario.cc
-  segmentation.cc
-  semantic_classes.cc
-  shortest_path.cc
-  terrain_map.cc
-  world.cc)
+  import/gazebo_import.cc
+  scenario/poisson_disk.cc
+  scenario/scenario.cc
+  scenario/semantic_classes.cc
+  sensors/camera_renderer.cc
+  sensors/odometry.cc
+  sensors/segmentation.cc
+  sensors/sensor_specs.cc
+  sim/pairs.cc
+  sim/shortest_path.cc
+  sim/terrain_map.cc
+  sim/world.cc)
 target_include_directories(povbench_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_world
-  PUBLIC povbench_common povbench_camera_model opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC povbench_common povbench_geometry povbench_camera_model opencv_core
+         Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE box2d::box2d pugixml::pugixml)

@@ -7,8 +7,8 @@
 
 #include "planners/motion/arc.h"
 #include "planners/motion/obstacle_field.h"
-#include "planners/observation.h"
-#include "planners/trace.h"
+#include "planners/api/observation.h"
+#include "planners/api/trace.h"
 
 namespace povbench::dwa {
 

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "planners/dwa/dwa_core.h"
-#include "planners/params.h"
+#include "planners/api/params.h"
 
 namespace povbench::dwa {
 

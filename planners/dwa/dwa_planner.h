@@ -4,7 +4,7 @@
 
 #include "planners/dwa/dwa_core.h"
 #include "planners/dwa/dwa_params.h"
-#include "planners/planner.h"
+#include "planners/api/planner.h"
 
 namespace povbench {
 

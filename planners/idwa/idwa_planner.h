@@ -4,7 +4,7 @@
 
 #include "planners/dwa/dwa_core.h"
 #include "planners/motion/point_memory.h"
-#include "planners/planner.h"
+#include "planners/api/planner.h"
 #include "planners/vision/mask_filter.h"
 
 namespace povbench {

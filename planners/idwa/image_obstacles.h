@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "world/camera_model.h"
+#include "world/sensors/camera_model.h"
 
 namespace povbench::idwa {
 

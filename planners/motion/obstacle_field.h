@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 
 #include "planners/motion/footprint_distance.h"
-#include "planners/observation.h"
+#include "planners/api/observation.h"
 
 namespace povbench::motion {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "world/camera_model.h"
+#include "world/sensors/camera_model.h"
 
 namespace povbench::motion {
 

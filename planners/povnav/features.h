@@ -6,7 +6,7 @@
 
 #include "planners/povnav/planning_frame.h"
 #include "planners/povnav/visual_path.h"
-#include "world/camera_model.h"
+#include "world/sensors/camera_model.h"
 
 namespace povbench::povnav {
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "world/camera_model.h"
+#include "world/sensors/camera_model.h"
 
 namespace povbench::povnav {
 

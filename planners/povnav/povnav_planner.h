@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "planners/motion/point_memory.h"
-#include "planners/planner.h"
+#include "planners/api/planner.h"
 #include "planners/povnav/free_space.h"
 #include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"

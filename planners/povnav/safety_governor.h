@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 
 #include "planners/motion/obstacle_field.h"
-#include "planners/observation.h"
-#include "world/camera_model.h"
+#include "planners/api/observation.h"
+#include "world/sensors/camera_model.h"
 
 namespace povbench::povnav {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "planners/observation.h"
+#include "planners/api/observation.h"
 
 namespace povbench::povnav {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "world/pairs.h"
-#include "world/shortest_path.h"
+#include "world/sim/pairs.h"
+#include "world/sim/shortest_path.h"
 
 namespace povbench {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "world/scenario.h"
-#include "world/terrain_map.h"
-#include "world/world.h"
+#include "world/scenario/scenario.h"
+#include "world/sim/terrain_map.h"
+#include "world/sim/world.h"
 
 namespace povbench {
 

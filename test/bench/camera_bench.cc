@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "test/bench/bench_scenes.h"
-#include "world/camera_renderer.h"
+#include "world/sensors/camera_renderer.h"
 
 namespace povbench {
 namespace {

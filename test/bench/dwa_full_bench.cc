@@ -2,7 +2,7 @@
 // and env5 pairs, with the true obstacles within its radius.
 #include <benchmark/benchmark.h>
 
-#include "planners/registry.h"
+#include "planners/registry/registry.h"
 #include "test/bench/bench_scenes.h"
 
 namespace povbench {

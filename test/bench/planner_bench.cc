@@ -7,7 +7,7 @@
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/pareto.h"
 #include "planners/povnav/pog.h"
-#include "planners/registry.h"
+#include "planners/registry/registry.h"
 #include "planners/vision/horizon.h"
 #include "test/bench/recorded_frames.h"
 

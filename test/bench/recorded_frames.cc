@@ -1,7 +1,7 @@
 #include "test/bench/recorded_frames.h"
 
 #include "test/bench/bench_scenes.h"
-#include "world/camera_renderer.h"
+#include "world/sensors/camera_renderer.h"
 
 namespace povbench {
 

@@ -5,8 +5,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "planners/observation.h"
-#include "world/camera_model.h"
+#include "planners/api/observation.h"
+#include "world/sensors/camera_model.h"
 
 namespace povbench {
 

@@ -8,8 +8,8 @@
 
 #include "common/input_error.h"
 #include "common/json_node.h"
-#include "harness/suite.h"
-#include "world/scenario.h"
+#include "engine/suite.h"
+#include "world/scenario/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

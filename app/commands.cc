@@ -1,0 +1,83 @@
+#include "app/commands.h"
+
+#include <functional>
+#include <iostream>
+#include <map>
+
+#include "common/input_error.h"
+
+namespace povbench {
+
+namespace {
+
+struct Command {
+  std::function<int(const std::vector<std::string>&)> run;
+  std::string summary;
+};
+
+const std::map<std::string, Command>& Commands() {
+  static const std::map<std::string, Command> commands = {
+      {"render",
+       {RunRenderCommand,
+        "render map|tick|video R.json --episode SCENARIO:PAIR[:PLANNER] --out FILE\n"
+        "      [--planners a,b] [--tick T]; render scenario S.json [--pair K] --out F\n"
+        "      maps with trajectories, planning images, episode videos"}},
+      {"run",
+       {RunRunCommand,
+        "run FILE... [--out R.json] [--jobs N] [--planners a,b] [--pairs N]\n"
+        "      [--seed S] [--segmentation SPEC] [--shard i/N] [--resume]\n"
+        "      [--plugin lib.so] [--trajectories] [--quiet]\n"
+        "      run suites or scenarios (scenarios alone run every planner)"}},
+      {"gate",
+       {RunGateCommand,
+        "gate --baseline B.json R.json [--rules G.json]\n"
+        "      exit 1 when R regresses against B beyond the rules"}},
+      {"import",
+       {RunImportCommand,
+        "import WORLD.world [--barn] [--path path_N.npy] --out SCENARIO.json\n"
+        "      [--name NAME] [--cylinder-class C] [--box-class C] [--margin M]\n"
+        "      a scenario from a Gazebo world's static cylinders and boxes"}},
+      {"merge",
+       {RunMergeCommand, "merge --out R.json A.json B.json...   join shards"}},
+      {"planners",
+       {RunPlannersCommand,
+        "planners [--plugin lib.so] [--json]   planners and their parameters"}},
+      {"table",
+       {RunTableCommand,
+        "table R.json... [--format md|csv|latex] [--layout long|wide]\n"
+        "      comparison tables (several reports side by side)"}},
+      {"view",
+       {RunViewCommand,
+        "view SCENARIO.json (--pose x,y,yaw | --pair K) --out DIR\n      the camera's images at a pose or at the start of pair K"}},
+  };
+  return commands;
+}
+
+void PrintUsage(std::ostream& out) {
+  out << "usage: povbench [COMMAND ...]\n\n"
+         "With no command: the paper suite (scenarios/suites/paper.json),\n"
+         "report to reports/latest.json, table on stdout.\n\ncommands:\n";
+  for (const auto& [name, command] : Commands()) {
+    out << "  " << command.summary << "\n";
+  }
+}
+
+}  // namespace
+
+int RunCommand(const std::vector<std::string>& args) {
+  if (args.empty() || (args[0].rfind("--", 0) == 0 && args[0] != "--help")) {
+    // No command: the main job (options, if any, are run's).
+    return RunMainJob(args);
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    PrintUsage(std::cout);
+    return 0;
+  }
+  const auto it = Commands().find(args[0]);
+  if (it == Commands().end()) {
+    throw InputError("povbench", args[0], "unknown command (see povbench --help)");
+  }
+  return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
+}
+
+}  // namespace povbench

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace povbench {
+
+// Dispatches `povbench COMMAND ...`; with no command, the main job.
+int RunCommand(const std::vector<std::string>& args);
+
+// One function per command (one file each: app/COMMAND_command.cc); each
+// takes the arguments after the command's name.
+
+// `povbench run FILE... [options]`: runs suites or scenarios.
+int RunRunCommand(const std::vector<std::string>& argv);
+// `povbench` alone: the paper suite, reports/latest.json, the table.
+int RunMainJob(const std::vector<std::string>& argv);
+// `povbench merge --out R.json A.json B.json...`: joins shards.
+int RunMergeCommand(const std::vector<std::string>& argv);
+// `povbench planners [--plugin lib.so]`: planners and their parameters.
+int RunPlannersCommand(const std::vector<std::string>& argv);
+// `povbench gate --baseline B.json R.json [--rules G.json]`: exit 1 on a
+// regression.
+int RunGateCommand(const std::vector<std::string>& argv);
+// `povbench table R.json... [--format md|csv|latex] [--layout long|wide]`.
+int RunTableCommand(const std::vector<std::string>& argv);
+// `povbench import WORLD.world [--barn] [--path path_N.npy] --out
+// SCENARIO.json`: a scenario from a Gazebo world's static cylinders and
+// boxes, with the BARN protocol's pair and limits under --barn and BARN's
+// reference length (for the BARN score) from --path.
+int RunImportCommand(const std::vector<std::string>& argv);
+// `povbench render map|tick|video|scenario ...`: top-down maps with
+// trajectories, the planning image of a tick, episode videos; episodes are
+// run again from the report's echo of its suite (runs are deterministic),
+// so a failed episode renders straight from the report line that names it.
+int RunRenderCommand(const std::vector<std::string>& argv);
+// `povbench view SCENARIO.json --pose x,y,yaw --out DIR`: what the camera
+// sees with the robot's body origin at the pose.
+int RunViewCommand(const std::vector<std::string>& argv);
+
+}  // namespace povbench

@@ -1,0 +1,137 @@
+#include "app/commands.h"
+
+#include <iomanip>
+#include <iostream>
+#include <iterator>
+
+#include "common/input_error.h"
+#include "app/cli_args.h"
+#include "report/report.h"
+#include "world/import/gazebo_import.h"
+#include "world/sim/pairs.h"
+#include "world/scenario/scenario.h"
+#include "world/sim/shortest_path.h"
+
+namespace povbench {
+
+namespace {
+
+// One JSON value on one line, with a space after every ':' and ',' like the
+// hand-written scenarios.
+std::string Inline(const nlohmann::ordered_json& j) {
+  std::string out;
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      out += (out.empty() ? "" : ", ") + nlohmann::json(it.key()).dump() + ": " +
+             Inline(it.value());
+    }
+    return "{" + out + "}";
+  }
+  if (j.is_array()) {
+    for (const auto& v : j) {
+      out += (out.empty() ? "" : ", ") + Inline(v);
+    }
+    return "[" + out + "]";
+  }
+  return j.dump();
+}
+
+// A scenario document with one top-level key a line and one obstacle or
+// pair a line, so that the files read (and diff) well.
+std::string FormatScenario(const nlohmann::ordered_json& scenario) {
+  std::string out = "{\n";
+  for (auto it = scenario.begin(); it != scenario.end(); ++it) {
+    out += "  " + nlohmann::json(it.key()).dump() + ": ";
+    const nlohmann::ordered_json& v = it.value();
+    if (v.is_array() && !v.empty() && v.front().is_object()) {
+      out += "[\n";
+      for (size_t i = 0; i < v.size(); ++i) {
+        out += "    " + Inline(v[i]) + (i + 1 < v.size() ? ",\n" : "\n");
+      }
+      out += "  ]";
+    } else {
+      out += Inline(v);
+    }
+    out += std::next(it) != scenario.end() ? ",\n" : "\n";
+  }
+  return out + "}\n";
+}
+
+std::string ObstacleClass(const CliArgs& args, const std::string& option,
+                          const std::string& fallback) {
+  const std::string name = args.ValueOr(option, fallback);
+  const auto id = FindClassId(name);
+  if (!id || *id == kSkyClass) {
+    args.Fail("--" + option, "unknown obstacle class \"" + name +
+                                 "\" (known: " + KnownClassNames() + ", not sky)");
+  }
+  return name;
+}
+
+std::string SkippedSummary(const GazeboImport& imported) {
+  std::string out;
+  for (const auto& [what, count] : imported.skipped) {
+    out += (out.empty() ? "" : ", ") + what + ": " + std::to_string(count);
+  }
+  return out.empty() ? "nothing" : out;
+}
+
+}  // namespace
+
+int RunImportCommand(const std::vector<std::string>& argv) {
+  const CliArgs args("import", argv,
+                     {{"barn", false}, {"path"}, {"out"}, {"name"},
+                      {"cylinder-class"}, {"box-class"}, {"margin"}});
+  if (args.positional().size() != 1) {
+    args.Fail("arguments",
+              "usage: povbench import WORLD.world [--barn] [--path path_N.npy] "
+              "[--name NAME] [--cylinder-class C] [--box-class C] [--margin M] "
+              "--out SCENARIO.json");
+  }
+  const auto out = args.Value("out");
+  if (!out) {
+    args.Fail("--out", "is required");
+  }
+  if (args.Has("path") && !args.Has("barn")) {
+    args.Fail("--path", "a BARN reference path needs --barn");
+  }
+  const std::string world = args.positional()[0];
+  GazeboImportOptions options;
+  options.name = args.ValueOr("name", "");
+  options.cylinder_class =
+      ObstacleClass(args, "cylinder-class", options.cylinder_class);
+  options.box_class = ObstacleClass(args, "box-class", options.box_class);
+  if (args.Has("margin")) {
+    options.margin = args.Numbers("margin", 1)[0];
+    if (!(options.margin > 0.0)) {
+      args.Fail("--margin", "must be > 0");
+    }
+  }
+  options.barn = args.Has("barn");
+  if (const auto path = args.Value("path")) {
+    options.barn_reference_length_m = BarnReferenceLength(ReadNpy(*path), *path);
+  }
+
+  const GazeboImport imported = ImportGazeboWorld(world, options);
+  // Never write a scenario that povbench would refuse: read it back as a
+  // scenario and, for BARN, check that the robot can reach the goal.
+  const nlohmann::json document = nlohmann::json::parse(imported.scenario.dump());
+  const Scenario scenario = ParseScenario(document, *out);
+  if (!scenario.pairs.empty()) {
+    const ShortestPathPlanner planner(scenario, scenario.robot.InscribedRadius());
+    MakePairs(scenario, planner);
+  }
+  WriteFileAtomically(*out, FormatScenario(imported.scenario));
+
+  std::cerr << "imported " << imported.cylinders << " cylinders and "
+            << imported.boxes << " boxes from " << world << "; skipped: "
+            << SkippedSummary(imported) << "\n";
+  if (options.barn_reference_length_m) {
+    std::cerr << "BARN reference length " << std::setprecision(9)
+              << *options.barn_reference_length_m << " m\n";
+  }
+  std::cout << "wrote " << *out << "\n";
+  return 0;
+}
+
+}  // namespace povbench

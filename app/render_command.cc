@@ -1,0 +1,325 @@
+#include "app/commands.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "common/input_error.h"
+#include "app/cli_args.h"
+#include "app/plugins.h"
+#include "render/label_image.h"
+#include "render/map_render.h"
+#include "render/planning_render.h"
+#include "engine/prepared_scenario.h"
+#include "report/report.h"
+#include "world/sim/shortest_path.h"
+
+namespace povbench {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: povbench render map R.json --episode SCENARIO:PAIR [--planners a,b] --out FILE.png\n"
+    "       povbench render tick R.json --episode SCENARIO:PAIR:PLANNER --tick T --out FILE.png\n"
+    "       povbench render video R.json --episode SCENARIO:PAIR [--planners a,b] --out FILE.mp4\n"
+    "       povbench render scenario SCENARIO.json [--pair K] --out FILE.png";
+
+struct EpisodeRef {
+  std::string scenario;
+  int pair = 0;
+  std::string planner;  // Empty: every planner.
+};
+
+EpisodeRef ParseEpisode(const CliArgs& args, bool need_planner) {
+  const auto text = args.Value("episode");
+  if (!text) {
+    args.Fail("--episode", "is required (SCENARIO:PAIR[:PLANNER], as a report line names it)");
+  }
+  std::vector<std::string> parts;
+  std::stringstream in(*text);
+  std::string part;
+  while (std::getline(in, part, ':')) {
+    parts.push_back(part);
+  }
+  EpisodeRef ref;
+  if (parts.size() < 2 || parts.size() > 3 || (need_planner && parts.size() != 3)) {
+    args.Fail("--episode", std::string("expected SCENARIO:PAIR") +
+                               (need_planner ? ":PLANNER" : "[:PLANNER]") + ", got \"" +
+                               *text + "\"");
+  }
+  ref.scenario = parts[0];
+  char* end = nullptr;
+  ref.pair = static_cast<int>(std::strtol(parts[1].c_str(), &end, 10));
+  if (parts[1].empty() || *end != '\0') {
+    args.Fail("--episode", "the pair must be a number, got \"" + parts[1] + "\"");
+  }
+  if (parts.size() == 3) {
+    ref.planner = parts[2];
+  }
+  return ref;
+}
+
+// One planner's episode, run again, with what a render needs of it.
+struct Replay {
+  std::string planner;
+  EpisodeResult result;
+  std::vector<std::vector<uchar>> ticks;  // Encoded planning composites.
+  cv::Mat tick_image;                     // The asked-for tick, full size.
+};
+
+class Renderer {
+ public:
+  Renderer(const CliArgs& args, const std::string& report_file)
+      : report_file_(report_file),
+        registry_(RegistryWithPlugins(args)) {
+    report_ = ReadReport(report_file);
+    suite_ = SuiteFromReport(report_.context, report_file, registry_);
+  }
+
+  // Prepares the scenario of `ref` and checks the pair exists.
+  void Select(const EpisodeRef& ref) {
+    ref_ = ref;
+    const SuiteScenario* found = nullptr;
+    for (const SuiteScenario& s : suite_.scenarios) {
+      if (s.document.value("name", "") == ref.scenario) {
+        found = &s;
+      }
+    }
+    if (found == nullptr) {
+      throw InputError(report_file_, "--episode",
+                       "the report has no scenario \"" + ref.scenario + "\"");
+    }
+    prepared_ = PrepareScenario(*found, suite_.seed);
+    pair_ = -1;
+    for (size_t i = 0; i < prepared_.pairs.size(); ++i) {
+      if (prepared_.pairs[i].index == ref.pair) {
+        pair_ = static_cast<int>(i);
+      }
+    }
+    if (pair_ < 0) {
+      throw InputError(report_file_, "--episode",
+                       "scenario " + ref.scenario + " has no pair " + std::to_string(ref.pair));
+    }
+  }
+
+  std::vector<const PlannerVariant*> Planners(const CliArgs& args) const {
+    std::vector<std::string> names;
+    if (!ref_.planner.empty()) {
+      names.push_back(ref_.planner);
+    } else {
+      names = args.List("planners");
+    }
+    std::vector<const PlannerVariant*> out;
+    for (const PlannerVariant& v : suite_.planners) {
+      if (names.empty() || std::find(names.begin(), names.end(), v.name) != names.end()) {
+        out.push_back(&v);
+      }
+    }
+    if (out.empty() || (!names.empty() && out.size() != names.size())) {
+      throw InputError(report_file_, "--planners",
+                       "the report has no planner variant of those names");
+    }
+    return out;
+  }
+
+  // Runs the episode of `variant` again; records the ticks' planning
+  // images when `record_ticks`, and tick `wanted` in full.
+  Replay Run(const PlannerVariant& variant, bool record_ticks, int wanted) const {
+    Replay replay;
+    replay.planner = variant.name;
+    EpisodeSetup setup = MakeEpisodeSetup(suite_, prepared_, pair_, variant);
+    setup.record_trajectory = true;
+    auto planner = variant.info->create(variant.values, MakePlannerContext(prepared_.scenario));
+    TickCallback on_tick;
+    if (record_ticks || wanted >= 0) {
+      on_tick = [&](const TickView& t) {
+        const bool keep = record_ticks || t.tick == wanted ||
+                          (wanted >= 0 && replay.tick_image.empty());
+        if (!keep) {
+          return;
+        }
+        cv::Mat image = RenderPlanningImage(t.frame ? t.frame->labels : cv::Mat(),
+                                            *t.observation, *t.trace);
+        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, image.rows - 10},
+                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+        if (t.tick <= wanted || wanted < 0) {
+          replay.tick_image = image;  // The wanted tick, or the last before.
+        }
+        if (record_ticks) {
+          cv::Mat small;
+          cv::resize(image, small, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+          replay.ticks.emplace_back();
+          cv::imencode(".jpg", small, replay.ticks.back());
+        }
+      };
+    }
+    replay.result = RunEpisode(setup, *planner, on_tick);
+    WarnIfDifferent(replay.result);
+    return replay;
+  }
+
+  cv::Mat Map(const std::vector<Replay>& replays, double until_s,
+              double pixels_per_metre) const {
+    std::vector<MapTrack> tracks;
+    for (size_t i = 0; i < replays.size(); ++i) {
+      MapTrack t;
+      const EpisodeResult& r = replays[i].result;
+      t.label = replays[i].planner + " (" + OutcomeName(r.outcome) + ")";
+      t.colour = TrackColour(static_cast<int>(i));
+      t.failed = !r.success() && until_s >= r.time_s;
+      for (const TrajectorySample& s : r.trajectory) {
+        if (s.t <= until_s) {
+          t.poses.emplace_back(s.x, s.y, s.yaw);
+        }
+      }
+      tracks.push_back(std::move(t));
+    }
+    MapStyle style;
+    style.pixels_per_metre = pixels_per_metre;
+    const EpisodePair& p = prepared_.pairs[pair_];
+    return RenderMap(prepared_.scenario, p.start, p.goal, tracks, style);
+  }
+
+  const PreparedScenario& prepared() const { return prepared_; }
+
+ private:
+  static std::string Seconds(double t) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.1f s", t);
+    return text;
+  }
+
+  void WarnIfDifferent(const EpisodeResult& replayed) const {
+    for (const EpisodeResult& e : report_.episodes) {
+      if (e.scenario == replayed.scenario && e.pair == replayed.pair &&
+          e.planner == replayed.planner && e.outcome != replayed.outcome) {
+        std::fprintf(stderr,
+                     "povbench: warning: %s:%d:%s replays as %s, the report says %s "
+                     "(was it made by another version?)\n",
+                     e.scenario.c_str(), e.pair, e.planner.c_str(),
+                     OutcomeName(replayed.outcome), OutcomeName(e.outcome));
+      }
+    }
+  }
+
+  std::string report_file_;
+  PlannerRegistry registry_;
+  Report report_;
+  Suite suite_;
+  EpisodeRef ref_;
+  PreparedScenario prepared_;
+  int pair_ = 0;
+};
+
+void Write(const std::string& path, const cv::Mat& image) {
+  const std::filesystem::path p(path);
+  std::error_code error;
+  if (p.has_parent_path()) {
+    std::filesystem::create_directories(p.parent_path(), error);
+  }
+  if (!cv::imwrite(path, image)) {
+    throw InputError(path, "", "cannot write image");
+  }
+}
+
+int RenderScenario(const CliArgs& args, const std::string& out) {
+  const Scenario scenario = LoadScenario(args.positional()[1]);
+  Eigen::Vector3d start(0, 0, 0);
+  Eigen::Vector2d goal(0, 0);
+  if (args.Has("pair")) {
+    Scenario some = scenario;
+    const int k = args.IntOr("pair", 0);
+    some.episodes.pairs = std::max(some.episodes.pairs, k + 1);
+    const auto pairs = MakePairs(some, ShortestPathPlanner(some, some.robot.InscribedRadius()));
+    if (k < 0 || k >= static_cast<int>(pairs.size())) {
+      args.Fail("--pair", "no pair " + std::to_string(k));
+    }
+    start = pairs[k].start;
+    goal = pairs[k].goal;
+  }
+  MapStyle style;
+  style.pixels_per_metre = args.IntOr("scale", 20);
+  Write(out, RenderMap(scenario, start, goal, {}, style));
+  return 0;
+}
+
+}  // namespace
+
+int RunRenderCommand(const std::vector<std::string>& argv) {
+  const CliArgs args("render", argv,
+                     {{"episode"}, {"planners"}, {"tick"}, {"out"}, {"scale"},
+                      {"fps"}, {"pair"}, {"plugin", true, true}});
+  if (args.positional().size() != 2 || !args.Has("out")) {
+    args.Fail("arguments", kUsage);
+  }
+  const std::string what = args.positional()[0];
+  const std::string out = *args.Value("out");
+  if (what == "scenario") {
+    return RenderScenario(args, out);
+  }
+  if (what != "map" && what != "tick" && what != "video") {
+    args.Fail("arguments", "unknown render \"" + what + "\"\n" + kUsage);
+  }
+  Renderer renderer(args, args.positional()[1]);
+  const EpisodeRef ref = ParseEpisode(args, what == "tick");
+  renderer.Select(ref);
+  const double scale = args.IntOr("scale", what == "video" ? 16 : 20);
+  if (what == "map") {
+    std::vector<Replay> replays;
+    for (const PlannerVariant* v : renderer.Planners(args)) {
+      replays.push_back(renderer.Run(*v, false, -1));
+    }
+    Write(out, renderer.Map(replays, 1e9, scale));
+    std::cout << "wrote " << out << "\n";
+    return 0;
+  }
+  if (what == "tick") {
+    const int tick = args.IntOr("tick", 0);
+    const Replay replay = renderer.Run(*renderer.Planners(args).front(), false, tick);
+    Write(out, replay.tick_image);
+    std::cout << "wrote " << out << "\n";
+    return 0;
+  }
+  // Video: every planner's planning images stacked beside the map.
+  std::vector<Replay> replays;
+  for (const PlannerVariant* v : renderer.Planners(args)) {
+    replays.push_back(renderer.Run(*v, true, -1));
+  }
+  size_t ticks = 0;
+  for (const Replay& r : replays) ticks = std::max(ticks, r.ticks.size());
+  const double dt = 1.0 / renderer.prepared().scenario.robot.control_rate;
+  cv::VideoWriter writer;
+  for (size_t t = 0; t < ticks; ++t) {
+    cv::Mat map = renderer.Map(replays, t * dt, scale);
+    std::vector<cv::Mat> panels;
+    for (const Replay& r : replays) {
+      panels.push_back(cv::imdecode(r.ticks[std::min(t, r.ticks.size() - 1)], cv::IMREAD_COLOR));
+    }
+    cv::Mat column;
+    cv::vconcat(panels, column);
+    // Both sides at the same height.
+    const int height = std::max(map.rows, column.rows);
+    cv::Mat frame(height, map.cols + column.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+    map.copyTo(frame(cv::Rect(0, 0, map.cols, map.rows)));
+    column.copyTo(frame(cv::Rect(map.cols, 0, column.cols, column.rows)));
+    if (!writer.isOpened()) {
+      writer.open(out, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                  args.IntOr("fps", static_cast<int>(std::lround(1.0 / dt))), frame.size());
+      if (!writer.isOpened()) {
+        throw InputError(out, "", "cannot open the video writer (mp4v)");
+      }
+    }
+    writer.write(frame);
+  }
+  writer.release();
+  std::cout << "wrote " << out << " (" << ticks << " frames)\n";
+  return 0;
+}
+
+}  // namespace povbench

@@ -1,0 +1,27 @@
+#include "app/table_options.h"
+
+#include "common/input_error.h"
+
+namespace povbench {
+
+TableFormat ParseTableFormat(const std::string& text) {
+  if (text == "md" || text == "markdown")
+    return TableFormat::kMarkdown;
+  if (text == "csv")
+    return TableFormat::kCsv;
+  if (text == "latex" || text == "tex")
+    return TableFormat::kLatex;
+  throw InputError("povbench table", "--format",
+                   "unknown format \"" + text + "\" (known: md, csv, latex)");
+}
+
+TableLayout ParseTableLayout(const std::string& text) {
+  if (text == "long")
+    return TableLayout::kLong;
+  if (text == "wide")
+    return TableLayout::kWide;
+  throw InputError("povbench table", "--layout",
+                   "unknown layout \"" + text + "\" (known: long, wide)");
+}
+
+}  // namespace povbench

@@ -1,0 +1,99 @@
+#include "app/commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/input_error.h"
+#include "app/cli_args.h"
+#include "render/label_image.h"
+#include "world/sensors/camera_renderer.h"
+#include "world/sim/pairs.h"
+#include "world/sim/shortest_path.h"
+#include "world/scenario/scenario.h"
+#include "world/sim/terrain_map.h"
+#include "world/sim/world.h"
+
+namespace povbench {
+
+namespace {
+
+void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
+  if (!cv::imwrite(path.string(), image)) {
+    throw InputError(path.string(), "", "cannot write image");
+  }
+}
+
+}  // namespace
+
+int RunViewCommand(const std::vector<std::string>& argv) {
+  const CliArgs args("view", argv, {{"pose"}, {"pair"}, {"out"}});
+  if (args.positional().size() != 1 || args.Has("pose") == args.Has("pair")) {
+    args.Fail("arguments",
+              "usage: povbench view SCENARIO.json (--pose x,y,yaw | --pair K) "
+              "--out DIR");
+  }
+  const auto out = args.Value("out");
+  if (!out) {
+    args.Fail("--out", "is required");
+  }
+  const Scenario scenario = LoadScenario(args.positional()[0]);
+  std::vector<double> pose;
+  if (args.Has("pose")) {
+    pose = args.Numbers("pose", 3);
+  } else {
+    // The start of pair K, as an episode would begin.
+    const int k = args.IntOr("pair", 0);
+    Scenario some = scenario;
+    if (some.pairs.empty()) {
+      some.episodes.pairs = std::max(some.episodes.pairs, k + 1);
+    }
+    const ShortestPathPlanner planner(some, some.robot.InscribedRadius());
+    const std::vector<EpisodePair> pairs = MakePairs(some, planner);
+    if (k < 0 || k >= static_cast<int>(pairs.size())) {
+      args.Fail("--pair", "no pair " + std::to_string(k) + " (the scenario has " +
+                              std::to_string(pairs.size()) + ")");
+    }
+    pose = {pairs[k].start.x(), pairs[k].start.y(), pairs[k].start.z()};
+  }
+  bool outside = false;
+  const Obstacle* hit =
+      FootprintOverlap(scenario, Eigen::Vector3d(pose[0], pose[1], pose[2]),
+                       &outside);
+  if (outside) {
+    args.Fail("--pose", "the robot's footprint leaves the arena");
+  }
+  if (hit != nullptr) {
+    args.Fail("--pose",
+              "the robot's footprint overlaps the obstacle at " + hit->source);
+  }
+
+  const TerrainMap terrain(scenario);
+  const World world(scenario, {pose[0], pose[1], pose[2]});
+  CameraRenderer renderer{CameraModel(scenario.camera)};
+  CameraFrame frame;
+  renderer.Render(world, terrain, &frame);
+  const cv::Mat mask = NavigabilityMask(frame.labels, scenario.navigable);
+  cv::Mat depth_mm;
+  frame.depth.convertTo(depth_mm, CV_16U, 1000.0);
+
+  const std::filesystem::path dir(*out);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    throw InputError(dir.string(), "", "cannot create directory");
+  }
+  WritePng(dir / "labels.png",
+           WithClassLegend(ColorizeLabels(frame.labels), frame.labels));
+  WritePng(dir / "mask.png", mask);
+  WritePng(dir / "depth.png", depth_mm);
+  std::cout << "wrote " << (dir / "labels.png").string() << ", "
+            << (dir / "mask.png").string() << ", "
+            << (dir / "depth.png").string() << "\n";
+  return 0;
+}
+
+}  // namespace povbench

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/episode.h"
+#include "engine/suite.h"
+#include "world/sim/pairs.h"
+#include "world/scenario/scenario.h"
+#include "world/sim/terrain_map.h"
+
+namespace povbench {
+
+// A suite's scenario ready to run: parsed, its terrain map built and its
+// pairs drawn (with their shortest-path lengths).
+struct PreparedScenario {
+  Scenario scenario;
+  std::unique_ptr<TerrainMap> terrain;
+  std::vector<EpisodePair> pairs;
+};
+
+// A run seed other than 0 draws other pairs: it is mixed into the
+// scenario's own episodes.seed. Throws InputError.
+PreparedScenario PrepareScenario(const SuiteScenario& scenario,
+                                 uint64_t suite_seed);
+
+// The setup of one episode of a suite: everything its result depends on.
+EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,
+                              size_t pair, const PlannerVariant& variant);
+
+// The context a variant's planner is made with.
+PlannerContext MakePlannerContext(const Scenario& scenario);
+
+// The suite a report was made by, rebuilt from its context.suite echo, to
+// run its episodes again (renders, videos). Throws InputError naming
+// `file` when the echo is missing or names an unknown planner.
+Suite SuiteFromReport(const nlohmann::json& context, const std::string& file,
+                      const PlannerRegistry& registry);
+
+}  // namespace povbench

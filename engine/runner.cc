@@ -1,0 +1,245 @@
+#include "engine/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "common/input_error.h"
+#include "engine/episode.h"
+#include "engine/journal.h"
+#include "engine/prepared_scenario.h"
+#include "engine/provenance.h"
+#include "engine/scenario_geometry.h"
+
+namespace povbench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Task {
+  size_t scenario;
+  size_t pair;
+  size_t variant;
+};
+
+int JobCount(int requested) {
+  return std::max(1, requested > 0
+                         ? requested
+                         : static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// Runs `work(i)` for i in [0, n) on up to `jobs` threads, each taking the
+// next index until none is left or `stop` says so.
+void ParallelFor(size_t n, int jobs, const std::function<void(size_t)>& work,
+                 const std::function<bool()>& stop = nullptr) {
+  std::atomic<size_t> next{0};
+  auto loop = [&] {
+    for (size_t i; !(stop && stop()) && (i = next++) < n;) {
+      work(i);
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (int t = 0; t < std::min<int>(jobs, std::max<size_t>(n, 1)); ++t) {
+    pool.emplace_back(loop);
+  }
+}
+
+// Parses the scenarios and draws their pairs, in parallel (pairs need
+// shortest paths); the first scenario's error is thrown.
+std::vector<PreparedScenario> PrepareAll(const Suite& suite, int jobs) {
+  std::vector<PreparedScenario> scenarios(suite.scenarios.size());
+  std::vector<std::unique_ptr<InputError>> errors(suite.scenarios.size());
+  ParallelFor(suite.scenarios.size(), jobs, [&](size_t i) {
+    try {
+      scenarios[i] = PrepareScenario(suite.scenarios[i], suite.seed);
+    } catch (const InputError& e) {
+      errors[i] = std::make_unique<InputError>(e);
+    }
+  });
+  for (auto& e : errors) {
+    if (e) {
+      throw *e;
+    }
+  }
+  return scenarios;
+}
+
+// The episodes of this shard in a fixed order (scenario, pair, variant),
+// less those found finished.
+std::vector<Task> PlanTasks(const Suite& suite,
+                            const std::vector<PreparedScenario>& scenarios,
+                            const RunOptions& options,
+                            const std::set<std::string>& done,
+                            RunResult* result) {
+  std::vector<Task> tasks;
+  size_t index = 0;
+  for (size_t s = 0; s < scenarios.size(); ++s) {
+    for (size_t p = 0; p < scenarios[s].pairs.size(); ++p) {
+      for (size_t v = 0; v < suite.planners.size(); ++v, ++index) {
+        if (static_cast<int>(index % options.shards) != options.shard) {
+          continue;
+        }
+        ++result->planned;
+        if (done.count(EpisodeKey(scenarios[s].scenario.name,
+                                  scenarios[s].pairs[p].index,
+                                  suite.planners[v].name))) {
+          ++result->skipped;
+        } else {
+          tasks.push_back({s, p, v});
+        }
+      }
+    }
+  }
+  return tasks;
+}
+
+// One episode with a fresh planner; a planner that cannot even be made
+// fails its own episode.
+EpisodeResult RunTask(const Suite& suite, const PreparedScenario& ps,
+                      const Task& t, const std::atomic<bool>& cancel) {
+  const PlannerVariant& variant = suite.planners[t.variant];
+  EpisodeSetup setup = MakeEpisodeSetup(suite, ps, t.pair, variant);
+  setup.cancel = &cancel;
+  try {
+    std::unique_ptr<Planner> planner =
+        variant.info->create(variant.values, MakePlannerContext(ps.scenario));
+    return RunEpisode(setup, *planner);
+  } catch (const std::exception& e) {
+    EpisodeResult episode = UnstartedEpisode(setup);
+    episode.outcome = Outcome::kPlannerError;
+    episode.reason = std::string("the planner could not be made: ") + e.what();
+    return episode;
+  }
+}
+
+// The finished episodes, the report on disk and the journal, shared by the
+// worker threads under one lock.
+class Collector {
+ public:
+  Collector(const RunOptions& options, nlohmann::json context,
+            std::vector<EpisodeResult> previous, RunResult* result)
+      : options_(options),
+        context_(std::move(context)),
+        finished_(std::move(previous)),
+        result_(result) {
+    for (const EpisodeResult& e : finished_) {
+      successes_ += e.success();
+    }
+  }
+
+  void OpenJournal() {
+    journal_ = std::make_unique<Journal>(
+        options_.out, context_.value("run_fingerprint", ""));
+  }
+
+  void Add(EpisodeResult episode) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    journal_->Append(episode);
+    successes_ += episode.success();
+    result_->simulated_s += episode.time_s;
+    finished_.push_back(std::move(episode));
+    ++result_->ran;
+    Notify(false);
+    // The report on disk follows the run (the journal holds the rest
+    // between writes): the first episode at once, then at most twice a
+    // second, so large sweeps do not spend their time rewriting it.
+    if (result_->ran == 1 ||
+        Clock::now() - last_write_ > std::chrono::milliseconds(500)) {
+      Write();
+    }
+  }
+
+  void Finish() {
+    Notify(true);
+    Write();
+    if (journal_ && !result_->interrupted) {
+      journal_->Remove();
+    }
+    result_->report.context = context_;
+    result_->report.episodes = std::move(finished_);
+    Summarize(&result_->report);
+  }
+
+ private:
+  void Notify(bool finished) const {
+    if (options_.on_progress) {
+      options_.on_progress({result_->planned, result_->skipped + result_->ran,
+                            result_->skipped, successes_, finished,
+                            result_->interrupted});
+    }
+  }
+
+  void Write() {
+    Report r;
+    r.context = context_;
+    r.episodes = finished_;
+    Summarize(&r);
+    WriteReport(options_.out, r);
+    last_write_ = Clock::now();
+  }
+
+  const RunOptions& options_;
+  nlohmann::json context_;
+  std::vector<EpisodeResult> finished_;
+  RunResult* result_;
+  std::unique_ptr<Journal> journal_;
+  std::mutex mutex_;
+  int successes_ = 0;
+  Clock::time_point last_write_ = Clock::now();
+};
+
+}  // namespace
+
+RunResult RunSuite(const Suite& suite, const RunOptions& options,
+                   const std::atomic<bool>& cancel) {
+  const auto start = Clock::now();
+  RunResult result;
+  nlohmann::json context = BuildContext(suite, options.command);
+  context["shard"] = std::to_string(options.shard + 1) + "/" +
+                     std::to_string(options.shards);
+  std::vector<EpisodeResult> previous;
+  if (options.resume) {
+    previous = FinishedEpisodes(options.out, context["run_fingerprint"]);
+  }
+  std::set<std::string> done;
+  for (const EpisodeResult& e : previous) {
+    done.insert(EpisodeKey(e));
+  }
+  const int jobs = JobCount(options.jobs);
+  const std::vector<PreparedScenario> scenarios = PrepareAll(suite, jobs);
+  context["scenarios"] = nlohmann::json::object();
+  for (const PreparedScenario& ps : scenarios) {
+    context["scenarios"][ps.scenario.name] =
+        ScenarioGeometry(ps.scenario, ps.pairs);
+  }
+  const std::vector<Task> tasks =
+      PlanTasks(suite, scenarios, options, done, &result);
+
+  Collector collector(options, std::move(context), std::move(previous),
+                      &result);
+  if (!tasks.empty()) {
+    collector.OpenJournal();
+  }
+  ParallelFor(
+      tasks.size(), jobs,
+      [&](size_t i) {
+        EpisodeResult episode =
+            RunTask(suite, scenarios[tasks[i].scenario], tasks[i], cancel);
+        if (!cancel.load()) {  // Cut short: not a result.
+          collector.Add(std::move(episode));
+        }
+      },
+      [&] { return cancel.load(); });
+  result.interrupted =
+      cancel.load() && result.ran + result.skipped < result.planned;
+  collector.Finish();
+  result.wall_s =
+      std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace povbench

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "world/sensors/camera_model.h"
+
+namespace povbench {
+
+// The robot's limits and shape, as every planner may know them.
+struct RobotLimits {
+  Eigen::Vector2d footprint{0.508, 0.430};  // Length (x) by width (y), m.
+  double v_max = 1.0;
+  double omega_max = 1.5;
+  double a_max = 1.0;
+  double alpha_max = 3.0;
+};
+
+// A piece of true obstacle geometry in the body frame, for reference
+// planners only (the full-knowledge DWA); vision planners never get it.
+struct ReferenceObstacle {
+  bool is_circle = true;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+  std::vector<Eigen::Vector2d> polygon;  // Convex, counter-clockwise.
+};
+
+// What a planner sees at one control tick (DESIGN.md section 5). Images
+// are filled only when the planner declares it needs them; they are views
+// the harness owns for the duration of the call.
+struct Observation {
+  double time = 0.0;  // s since the episode began.
+  double dt = 0.1;    // Control period, s.
+  cv::Mat labels;     // CV_8U class ids.
+  cv::Mat mask;       // CV_8U, 255 navigable, 0 not.
+  cv::Mat depth;      // CV_32F metres along the optical axis, 0 = no return.
+  const CameraModel* camera = nullptr;
+  // The goal in the body frame, from (possibly noisy) odometry.
+  Eigen::Vector2d goal_body = Eigen::Vector2d::Zero();
+  double goal_tolerance = 0.5;
+  double v = 0.0;      // Measured forward velocity, m/s.
+  double omega = 0.0;  // Measured yaw rate, rad/s.
+  RobotLimits robot;
+  // Filled only for planners that declare `reference_obstacles`.
+  const std::vector<ReferenceObstacle>* reference_obstacles = nullptr;
+};
+
+// The command: forward velocity (m/s) and yaw rate (rad/s). The harness
+// checks it is finite and within the robot's limits.
+struct Action {
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+}  // namespace povbench

@@ -1,0 +1,42 @@
+#include "planners/registry/builtin_planners.h"
+
+#include <memory>
+
+#include "planners/dwa/dwa_planner.h"
+#include "planners/idwa/idwa_planner.h"
+#include "planners/povnav/povnav_planner.h"
+
+namespace povbench {
+
+namespace {
+
+template <typename T>
+PlannerInfo Builtin(std::string type, std::string description) {
+  return {std::move(type), std::move(description), T::Params(),
+          [](const ParamValues& values, const PlannerContext& context)
+              -> std::unique_ptr<Planner> {
+            return std::make_unique<T>(values, context);
+          },
+          "built-in"};
+}
+
+}  // namespace
+
+std::vector<PlannerInfo> BuiltinPlanners() {
+  return {
+      Builtin<PovNavPlanner>(
+          "povnav",
+          "POVNav (Pushp et al., ISER 2023): Pareto-optimal sub-goal on the "
+          "visual horizon, visual path, visual servoing"),
+      Builtin<IdwaPlanner>(
+          "idwa",
+          "image DWA (Chen et al., RA-L 2023): the Dynamic Window Approach on "
+          "obstacle points from the navigability image and depth"),
+      Builtin<DwaPlanner>(
+          "dwa",
+          "full-knowledge DWA: the same DWA core on the true obstacle "
+          "geometry within a radius (a reference, not a vision planner)"),
+  };
+}
+
+}  // namespace povbench

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "planners/api/observation.h"
+#include "planners/api/trace.h"
+
+namespace povbench {
+
+// The planning image of one tick, side by side with the camera's label
+// view: the planner's own image (POVNav's navigability image) or the mask,
+// with the trace drawn over it (horizon, POG, Pareto set, HOG, path and
+// safe boundaries for POVNav; candidate arcs by score for i-DWA, projected
+// into the image with the calibration). BGR.
+cv::Mat RenderPlanningImage(const cv::Mat& labels, const Observation& obs,
+                            const PlannerTrace& trace);
+
+}  // namespace povbench

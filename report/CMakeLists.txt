@@ -1,0 +1,12 @@
+# Reports: episode results and the metric table, summaries, statistics,
+# report files, comparison tables, the CI gate and merging. Plain data and
+# JSON: no Box2D, no OpenCV, no planners, so any tool can read reports.
+add_library(povbench_report
+  episode_result.cc
+  gate.cc
+  report.cc
+  stats.cc
+  table.cc)
+target_include_directories(povbench_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(povbench_report PUBLIC povbench_common
+  nlohmann_json::nlohmann_json)

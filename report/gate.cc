@@ -1,0 +1,159 @@
+#include "report/gate.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/json_node.h"
+#include "common/fixed_text.h"
+#include "report/stats.h"
+
+namespace povbench {
+
+GateRules ReadGateRules(const std::string& file) {
+  const nlohmann::json doc = ParseJsonFile(file);
+  const JsonNode root(doc, file, "");
+  root.ExpectOnlyKeys({"success_drop", "mcnemar_alpha", "spl_drop",
+                       "collisions_increase", "compute_p95_ratio",
+                       "compute_floor_ms", "compute_clock"});
+  GateRules r;
+  r.success_drop = root.NumberOr("success_drop", r.success_drop);
+  r.mcnemar_alpha = root.NumberOr("mcnemar_alpha", r.mcnemar_alpha);
+  r.spl_drop = root.NumberOr("spl_drop", r.spl_drop);
+  r.collisions_increase =
+      root.IntOr("collisions_increase", r.collisions_increase);
+  r.compute_p95_ratio = root.NumberOr("compute_p95_ratio", r.compute_p95_ratio);
+  r.compute_floor_ms = root.NumberOr("compute_floor_ms", r.compute_floor_ms);
+  if (root.Has("compute_clock")) {
+    const JsonNode clock = root.At("compute_clock");
+    r.compute_clock = clock.String();
+    if (r.compute_clock != "cpu" && r.compute_clock != "wall") {
+      clock.Fail("expected \"cpu\" or \"wall\"");
+    }
+  }
+  return r;
+}
+
+namespace {
+
+// Paired success counts of a planner in one scenario (or all) between the
+// two reports: pairs only the baseline completed, and only the current.
+std::pair<int, int> PairedChange(const Report& baseline, const Report& current,
+                                 const std::string& scenario,
+                                 const std::string& planner) {
+  std::map<std::string, bool> before;
+  for (const EpisodeResult& e : baseline.episodes) {
+    if (e.planner == planner && (scenario == "all" || e.scenario == scenario)) {
+      before[PairKey(e)] = e.success();
+    }
+  }
+  int lost = 0, gained = 0;
+  for (const EpisodeResult& e : current.episodes) {
+    if (e.planner != planner || (scenario != "all" && e.scenario != scenario)) {
+      continue;
+    }
+    const auto it = before.find(PairKey(e));
+    if (it == before.end()) {
+      continue;
+    }
+    lost += it->second && !e.success();
+    gained += !it->second && e.success();
+  }
+  return {lost, gained};
+}
+
+}  // namespace
+
+GateResult Gate(const Report& baseline, const Report& current,
+                const GateRules& rules, const std::string& report_file) {
+  std::map<std::pair<std::string, std::string>, const SummaryRow*> base;
+  for (const SummaryRow& r : baseline.summary) {
+    base[{r.scenario, r.planner}] = &r;
+  }
+  GateResult result;
+  for (const SummaryRow& now : current.summary) {
+    const auto it = base.find({now.scenario, now.planner});
+    if (it == base.end()) {
+      continue;
+    }
+    const SummaryRow& was = *it->second;
+    ++result.compared_rows;
+    auto check = [&](const std::string& rule, std::string b, std::string c,
+                     std::string limit, bool ok) {
+      result.checks.push_back({now.scenario, now.planner, rule, std::move(b),
+                               std::move(c), std::move(limit), ok});
+      result.passed = result.passed && ok;
+    };
+    if (rules.success_drop >= 0.0) {
+      const double floor = was.success_rate - rules.success_drop;
+      check("success rate", Fixed(was.success_rate, 3),
+            Fixed(now.success_rate, 3), ">= " + Fixed(floor, 3),
+            now.success_rate >= floor - 1e-12);
+    }
+    if (rules.mcnemar_alpha >= 0.0) {
+      const auto [lost, gained] =
+          PairedChange(baseline, current, now.scenario, now.planner);
+      const double p = McNemarExactP(lost, gained);
+      const bool significant_drop = lost > gained && p < rules.mcnemar_alpha;
+      check("paired drop (McNemar)", "-",
+            std::to_string(lost) + " lost / " + std::to_string(gained) +
+                " gained, p = " + Fixed(p, 3),
+            "not p < " + Fixed(rules.mcnemar_alpha, 3), !significant_drop);
+    }
+    if (rules.spl_drop >= 0.0) {
+      const double floor = was.spl - rules.spl_drop;
+      check("SPL", Fixed(was.spl, 3), Fixed(now.spl, 3),
+            ">= " + Fixed(floor, 3), now.spl >= floor - 1e-12);
+    }
+    if (rules.collisions_increase >= 0) {
+      const int ceiling = was.collisions + rules.collisions_increase;
+      check("collisions", std::to_string(was.collisions),
+            std::to_string(now.collisions), "<= " + std::to_string(ceiling),
+            now.collisions <= ceiling);
+    }
+    if (rules.compute_p95_ratio >= 0.0) {
+      // A report from before CPU times were kept has none: use wall time.
+      const bool cpu = rules.compute_clock == "cpu" &&
+                       was.compute_cpu_p95_ms > 0.0 &&
+                       now.compute_cpu_p95_ms > 0.0;
+      const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
+      const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
+      const double ceiling =
+          rules.compute_p95_ratio * std::max(before, rules.compute_floor_ms);
+      check(cpu ? "compute p95 ms (cpu)" : "compute p95 ms", Fixed(before, 3),
+            Fixed(after, 3), "<= " + Fixed(ceiling, 3), after <= ceiling);
+    }
+  }
+  if (result.compared_rows == 0) {
+    throw InputError(report_file, "summary",
+                     "no (scenario, planner) row in common with the baseline: "
+                     "gate reports of the same suite");
+  }
+  return result;
+}
+
+std::string FormatGate(const GateResult& result) {
+  std::vector<GateCheck> checks = result.checks;
+  std::stable_sort(checks.begin(), checks.end(),
+                   [](const GateCheck& a, const GateCheck& b) {
+                     return !a.passed && b.passed;
+                   });
+  std::ostringstream out;
+  out << "| Result | Scenario | Planner | Rule | Baseline | Now | Limit |\n"
+      << "| --- | --- | --- | --- | ---: | ---: | --- |\n";
+  int failed = 0;
+  for (const GateCheck& c : checks) {
+    failed += !c.passed;
+    out << "| " << (c.passed ? "pass" : "**FAIL**") << " | " << c.scenario
+        << " | " << c.planner << " | " << c.rule << " | " << c.baseline << " | "
+        << c.current << " | " << c.limit << " |\n";
+  }
+  out << "\n"
+      << (result.passed ? "gate passed: " : "gate FAILED: ") << failed << " of "
+      << checks.size() << " checks failed over " << result.compared_rows
+      << " (scenario, planner) rows\n";
+  return out.str();
+}
+
+}  // namespace povbench

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/report.h"
+
+namespace povbench {
+
+// What a CI gate tolerates between a baseline report and a new one on the
+// same suite, per (scenario, planner) row present in both (the pooled
+// "all" row included). Every rule can be set in a rules file
+// (`povbench gate --rules G.json`); a negative value switches it off.
+struct GateRules {
+  double success_drop = 0.10;   // Success rate may fall this much (absolute).
+  double mcnemar_alpha = 0.05;  // A paired drop this significant fails.
+  double spl_drop = 0.05;       // SPL may fall this much.
+  int collisions_increase = 0;  // Collision episodes may grow by this many.
+  double compute_p95_ratio = 1.5;  // p95 compute may grow by this factor,
+  double compute_floor_ms = 0.25;  // measured from at least this p95.
+  // "cpu": the planner call's thread CPU time, which a busy machine does not
+  // inflate (the default, for CI runners); "wall": the steady clock.
+  std::string compute_clock = "cpu";
+};
+
+// Throws InputError naming the file and key (unknown keys included).
+GateRules ReadGateRules(const std::string& file);
+
+struct GateCheck {
+  std::string scenario;
+  std::string planner;
+  std::string rule;
+  std::string baseline;  // The values as printed.
+  std::string current;
+  std::string limit;
+  bool passed = true;
+};
+
+struct GateResult {
+  std::vector<GateCheck> checks;
+  bool passed = true;
+  int compared_rows = 0;
+};
+
+// Compares the rows both reports have; throws InputError (naming
+// `report_file`) when they share none, i.e. are not of the same suite.
+GateResult Gate(const Report& baseline, const Report& current,
+                const GateRules& rules, const std::string& report_file);
+
+// A Markdown table of every check, failures first, and a verdict line.
+std::string FormatGate(const GateResult& result);
+
+}  // namespace povbench

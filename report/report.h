@@ -1,0 +1,102 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "report/episode_result.h"
+
+namespace povbench {
+
+inline constexpr const char* kReportSchema = "povbench.report/1";
+
+// Per (scenario, planner) statistics (DESIGN.md section 8). Scenario "all"
+// pools every scenario.
+struct SummaryRow {
+  std::string scenario;
+  std::string planner;
+  int n = 0;
+  int successes = 0;
+  double success_rate = 0.0;
+  std::pair<double, double> success_ci95{0.0, 1.0};  // Wilson.
+  double spl = 0.0;                                  // Mean over episodes.
+  // Mean BARN score over the episodes that have one (scenarios with the
+  // `barn` extension); absent when none has.
+  std::optional<double> barn_score;
+  // Over the pairs every planner of the report completed ("common
+  // successes"), so path lengths compare like with like.
+  int n_common = 0;
+  double path_length_common_m = 0.0;
+  double optimal_length_common_m = 0.0;
+  double time_to_goal_s = 0.0;  // Mean over this planner's successes.
+  int collisions = 0;           // Episodes that ended in a collision.
+  std::vector<std::pair<std::string, int>> outcomes;  // Counts by outcome.
+  double nonnavigable_m = 0.0;                        // Mean per episode.
+  double min_clearance_m = 0.0;  // Mean of episodes' minima (finite ones).
+  double jerk_rms = 0.0;         // Mean.
+  double compute_mean_ms = 0.0;  // Pooled over every action.
+  double compute_p50_ms = 0.0;
+  double compute_p95_ms = 0.0;
+  double compute_max_ms = 0.0;
+  // Thread CPU time of the planner call, pooled: unlike wall time it does
+  // not grow when the machine is busy with other work, so CI gates on it.
+  double compute_cpu_p50_ms = 0.0;
+  double compute_cpu_p95_ms = 0.0;
+};
+
+// Paired tests between two planners on the same pairs of a scenario.
+struct Comparison {
+  std::string scenario;
+  std::string a;
+  std::string b;
+  int n_pairs = 0;
+  int both = 0;
+  int a_only = 0;  // Pairs only a completed.
+  int b_only = 0;
+  double mcnemar_p = 1.0;
+  int n_common = 0;                 // Pairs both completed.
+  double path_median_diff_m = 0.0;  // Median of a - b over them.
+  double wilcoxon_p = 1.0;
+};
+
+struct Report {
+  nlohmann::json context = nlohmann::json::object();
+  std::vector<EpisodeResult> episodes;
+  std::vector<SummaryRow> summary;
+  std::vector<Comparison> comparisons;
+};
+
+// The key that identifies an episode in a run: scenario, pair, planner.
+std::string EpisodeKey(const EpisodeResult& e);
+std::string EpisodeKey(const std::string& scenario, int pair,
+                       const std::string& planner);
+
+// The key of a pair of a scenario, shared by every planner's episode on it.
+std::string PairKey(const std::string& scenario, int pair);
+std::string PairKey(const EpisodeResult& e);
+
+// Throws InputError naming `file` unless `report` was made by the run with
+// `fingerprint` (the same suite and options); `advice` ends the message.
+void ExpectSameRun(const Report& report, const std::string& fingerprint,
+                   const std::string& file, const std::string& advice);
+
+// Sorts the episodes (scenario and planner in first-seen order as given by
+// `context.order` when present, pairs ascending) and recomputes the summary
+// and the paired tests.
+void Summarize(Report* report);
+
+nlohmann::json ToJson(const Report& report);
+// Throws InputError naming `file` when the document is not a valid
+// povbench.report/1 (another schema, a malformed episode).
+Report ReportFromJson(const nlohmann::json& document, const std::string& file);
+Report ReadReport(const std::string& file);
+
+// Writes through a temporary file in the same directory and a rename, so a
+// reader never sees half a report. Throws InputError when it cannot.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+void WriteReport(const std::string& path, const Report& report);
+
+}  // namespace povbench

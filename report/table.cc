@@ -1,0 +1,372 @@
+#include "report/table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/fixed_text.h"
+
+namespace povbench {
+
+namespace {
+
+std::string PValue(double p) {
+  if (p < 0.001) {
+    return "<0.001";
+  }
+  return Fixed(p, 3);
+}
+
+// A table as rows of cells, with a flag per cell for "best", rendered in
+// one of the formats.
+struct Cell {
+  std::string text;
+  bool best = false;
+};
+using Row = std::vector<Cell>;
+
+std::string EscapeLatex(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '%' || c == '&' || c == '#') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out;
+}
+
+std::string Render(const std::vector<std::string>& header,
+                   const std::vector<Row>& rows, TableFormat format,
+                   const std::vector<bool>& numeric,
+                   const std::vector<size_t>& group_starts) {
+  std::ostringstream out;
+  switch (format) {
+    case TableFormat::kMarkdown: {
+      out << "|";
+      for (const std::string& h : header)
+        out << " " << h << " |";
+      out << "\n|";
+      for (size_t i = 0; i < header.size(); ++i)
+        out << (numeric[i] ? " ---: |" : " --- |");
+      out << "\n";
+      for (const Row& row : rows) {
+        out << "|";
+        for (const Cell& c : row) {
+          out << " " << (c.best ? "**" + c.text + "**" : c.text) << " |";
+        }
+        out << "\n";
+      }
+      break;
+    }
+    case TableFormat::kCsv: {
+      auto quote = [](const std::string& s) {
+        if (s.find_first_of(",\"\n") == std::string::npos)
+          return s;
+        std::string q = "\"";
+        for (char c : s) {
+          q += c;
+          if (c == '"')
+            q += '"';
+        }
+        return q + "\"";
+      };
+      for (size_t i = 0; i < header.size(); ++i)
+        out << (i ? "," : "") << quote(header[i]);
+      out << ",best\n";
+      for (const Row& row : rows) {
+        std::string best;
+        for (size_t i = 0; i < row.size(); ++i) {
+          out << (i ? "," : "") << quote(row[i].text);
+          if (row[i].best)
+            best += (best.empty() ? "" : ";") + header[i];
+        }
+        out << "," << quote(best) << "\n";
+      }
+      break;
+    }
+    case TableFormat::kLatex: {
+      out << "\\begin{tabular}{";
+      for (size_t i = 0; i < header.size(); ++i)
+        out << (numeric[i] ? "r" : "l");
+      out << "}\n\\toprule\n";
+      for (size_t i = 0; i < header.size(); ++i) {
+        out << (i ? " & " : "") << EscapeLatex(header[i]);
+      }
+      out << " \\\\\n\\midrule\n";
+      for (size_t r = 0; r < rows.size(); ++r) {
+        if (r > 0 && std::find(group_starts.begin(), group_starts.end(), r) !=
+                         group_starts.end()) {
+          out << "\\midrule\n";
+        }
+        for (size_t i = 0; i < rows[r].size(); ++i) {
+          const std::string t = EscapeLatex(rows[r][i].text);
+          out << (i ? " & " : "")
+              << (rows[r][i].best ? "\\textbf{" + t + "}" : t);
+        }
+        out << " \\\\\n";
+      }
+      out << "\\bottomrule\n\\end{tabular}\n";
+      break;
+    }
+  }
+  return out.str();
+}
+
+// Marks, within [begin, end), the cells of column `col` whose value is the
+// best (max or min) of the group; ties all marked; none when all equal.
+void MarkBest(std::vector<Row>* rows, const std::vector<double>& values,
+              size_t begin, size_t end, size_t col, bool larger_is_better,
+              const std::vector<bool>& valid) {
+  double best = larger_is_better ? -INFINITY : INFINITY;
+  double worst = larger_is_better ? INFINITY : -INFINITY;
+  int count = 0;
+  for (size_t r = begin; r < end; ++r) {
+    if (!valid[r])
+      continue;
+    ++count;
+    best = larger_is_better ? std::max(best, values[r])
+                            : std::min(best, values[r]);
+    worst = larger_is_better ? std::min(worst, values[r])
+                             : std::max(worst, values[r]);
+  }
+  if (count < 2 || best == worst) {
+    return;
+  }
+  for (size_t r = begin; r < end; ++r) {
+    if (valid[r] &&
+        std::abs(values[r] - best) <= 1e-12 * std::max(1.0, std::abs(best))) {
+      (*rows)[r][col].best = true;
+    }
+  }
+}
+
+// Whether any scenario of the report has terrain regions: then metres off
+// the navigable set are worth a column (selective navigation).
+bool HasTerrain(const Report& report) {
+  const auto it = report.context.find("scenarios");
+  if (it == report.context.end() || !it->is_object()) {
+    return false;
+  }
+  for (const auto& [name, geometry] : it->items()) {
+    const auto regions = geometry.find("regions");
+    if (regions != geometry.end() && regions->is_array() && !regions->empty()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string LongTable(const Report& report, TableFormat format) {
+  std::vector<std::string> header = {
+      "Scenario",        "Planner", "n",          "Success [95% CI]",  "SPL",
+      "Path m (common)", "Time s",  "Collisions", "Compute p50/p95 ms"};
+  std::vector<bool> numeric = {false, false, true, true, true,
+                               true,  true,  true, true};
+  // Optional columns, after the fixed ones so their indices stay put.
+  const bool barn =
+      std::any_of(report.summary.begin(), report.summary.end(),
+                  [](const SummaryRow& s) { return s.barn_score.has_value(); });
+  const bool terrain = HasTerrain(report);
+  if (terrain) {
+    header.push_back("Off-nav m");
+    numeric.push_back(true);
+  }
+  if (barn) {
+    header.push_back("BARN score");
+    numeric.push_back(true);
+  }
+  std::vector<Row> rows;
+  std::vector<double> success, spl, path, time, collisions, compute, offnav,
+      barn_score;
+  std::vector<bool> has_path, has_time, has_barn, all;
+  std::vector<size_t> starts;
+  std::string scenario;
+  for (const SummaryRow& s : report.summary) {
+    if (s.scenario != scenario) {
+      starts.push_back(rows.size());
+      scenario = s.scenario;
+    }
+    rows.push_back(
+        {{s.scenario},
+         {s.planner},
+         {std::to_string(s.n)},
+         {Fixed(s.success_rate, 2) + " [" + Fixed(s.success_ci95.first, 2) +
+          ", " + Fixed(s.success_ci95.second, 2) + "]"},
+         {Fixed(s.spl, 3)},
+         {s.n_common > 0 ? Fixed(s.path_length_common_m, 2) + " (" +
+                               std::to_string(s.n_common) + ")"
+                         : "-"},
+         {s.successes > 0 ? Fixed(s.time_to_goal_s, 1) : "-"},
+         {std::to_string(s.collisions)},
+         {Fixed(s.compute_p50_ms, 3) + " / " + Fixed(s.compute_p95_ms, 3)}});
+    if (terrain) {
+      rows.back().push_back({Fixed(s.nonnavigable_m, 2)});
+    }
+    if (barn) {
+      rows.back().push_back({s.barn_score ? Fixed(*s.barn_score, 3) : "-"});
+    }
+    success.push_back(s.success_rate);
+    spl.push_back(s.spl);
+    path.push_back(s.path_length_common_m);
+    time.push_back(s.time_to_goal_s);
+    collisions.push_back(s.collisions);
+    compute.push_back(s.compute_p50_ms);
+    offnav.push_back(s.nonnavigable_m);
+    barn_score.push_back(s.barn_score.value_or(0.0));
+    has_barn.push_back(s.barn_score.has_value());
+    has_path.push_back(s.n_common > 0);
+    has_time.push_back(s.successes > 0);
+    all.push_back(true);
+  }
+  starts.push_back(rows.size());
+  for (size_t g = 0; g + 1 < starts.size(); ++g) {
+    const size_t b = starts[g], e = starts[g + 1];
+    MarkBest(&rows, success, b, e, 3, true, all);
+    MarkBest(&rows, spl, b, e, 4, true, all);
+    MarkBest(&rows, path, b, e, 5, false, has_path);
+    MarkBest(&rows, time, b, e, 6, false, has_time);
+    MarkBest(&rows, collisions, b, e, 7, false, all);
+    MarkBest(&rows, compute, b, e, 8, false, all);
+    if (terrain) {
+      MarkBest(&rows, offnav, b, e, 9, false, all);
+    }
+    if (barn) {
+      MarkBest(&rows, barn_score, b, e, terrain ? 10 : 9, true, has_barn);
+    }
+  }
+  starts.pop_back();
+  return Render(header, rows, format, numeric, starts);
+}
+
+std::string WideTable(const Report& report, TableFormat format) {
+  std::vector<std::string> scenarios, planners;
+  std::map<std::pair<std::string, std::string>, const SummaryRow*> cell;
+  for (const SummaryRow& s : report.summary) {
+    if (std::find(scenarios.begin(), scenarios.end(), s.scenario) ==
+        scenarios.end())
+      scenarios.push_back(s.scenario);
+    if (std::find(planners.begin(), planners.end(), s.planner) ==
+        planners.end())
+      planners.push_back(s.planner);
+    cell[{s.planner, s.scenario}] = &s;
+  }
+  std::vector<std::string> header = {"Planner"};
+  std::vector<bool> numeric = {false};
+  for (const std::string& s : scenarios) {
+    header.push_back(s + " success");
+    header.push_back(s + " SPL");
+    numeric.push_back(true);
+    numeric.push_back(true);
+  }
+  std::vector<Row> rows;
+  std::vector<std::vector<double>> values(header.size());
+  std::vector<std::vector<bool>> valid(header.size());
+  for (const std::string& p : planners) {
+    Row row = {{p}};
+    for (size_t k = 0; k < scenarios.size(); ++k) {
+      const auto it = cell.find({p, scenarios[k]});
+      if (it == cell.end()) {
+        row.push_back({"-"});
+        row.push_back({"-"});
+        values[1 + 2 * k].push_back(0);
+        values[2 + 2 * k].push_back(0);
+        valid[1 + 2 * k].push_back(false);
+        valid[2 + 2 * k].push_back(false);
+        continue;
+      }
+      const SummaryRow& s = *it->second;
+      row.push_back(
+          {Fixed(s.success_rate, 2) + " (" + std::to_string(s.n) + ")"});
+      row.push_back({Fixed(s.spl, 3)});
+      values[1 + 2 * k].push_back(s.success_rate);
+      values[2 + 2 * k].push_back(s.spl);
+      valid[1 + 2 * k].push_back(true);
+      valid[2 + 2 * k].push_back(true);
+    }
+    rows.push_back(std::move(row));
+  }
+  for (size_t c = 1; c < header.size(); ++c) {
+    MarkBest(&rows, values[c], 0, rows.size(), c, true, valid[c]);
+  }
+  return Render(header, rows, format, numeric, {});
+}
+
+std::string TestsTable(const Report& report, TableFormat format) {
+  const std::vector<std::string> header = {
+      "Scenario",          "A vs B",    "Pairs",
+      "A only / B only",   "McNemar p", "Both done",
+      "Path A-B median m", "Wilcoxon p"};
+  const std::vector<bool> numeric = {false, false, true, true,
+                                     true,  true,  true, true};
+  std::vector<Row> rows;
+  std::vector<size_t> starts;
+  std::string scenario;
+  for (const Comparison& c : report.comparisons) {
+    if (c.scenario != scenario) {
+      starts.push_back(rows.size());
+      scenario = c.scenario;
+    }
+    rows.push_back(
+        {{c.scenario},
+         {c.a + " vs " + c.b},
+         {std::to_string(c.n_pairs)},
+         {std::to_string(c.a_only) + " / " + std::to_string(c.b_only)},
+         {PValue(c.mcnemar_p)},
+         {std::to_string(c.n_common)},
+         {c.n_common > 0 ? Fixed(c.path_median_diff_m, 2) : "-"},
+         {c.n_common > 0 ? PValue(c.wilcoxon_p) : "-"}});
+  }
+  return Render(header, rows, format, numeric, starts);
+}
+
+}  // namespace
+
+std::string FormatTables(const Report& report, TableFormat format,
+                         TableLayout layout) {
+  std::string out = layout == TableLayout::kLong ? LongTable(report, format)
+                                                 : WideTable(report, format);
+  if (!report.comparisons.empty()) {
+    out += format == TableFormat::kCsv ? "\n" : "\n";
+    if (format == TableFormat::kMarkdown) {
+      out +=
+          "Paired tests (McNemar exact on success, Wilcoxon signed-rank on "
+          "path length over the pairs both completed):\n\n";
+    }
+    out += TestsTable(report, format);
+  }
+  return out;
+}
+
+Report CombineReports(const std::vector<Report>& reports,
+                      const std::vector<std::string>& labels) {
+  std::map<std::string, int> seen;
+  for (const Report& r : reports) {
+    std::set<std::string> mine;
+    for (const EpisodeResult& e : r.episodes)
+      mine.insert(e.planner);
+    for (const std::string& p : mine)
+      ++seen[p];
+  }
+  Report out;
+  if (!reports.empty()) {
+    out.context = reports.front().context;
+    out.context.erase("order");
+  }
+  for (size_t i = 0; i < reports.size(); ++i) {
+    for (EpisodeResult e : reports[i].episodes) {
+      if (seen[e.planner] > 1) {
+        e.planner += "@" + labels[i];
+      }
+      out.episodes.push_back(std::move(e));
+    }
+  }
+  Summarize(&out);
+  return out;
+}
+
+}  // namespace povbench

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/report.h"
+
+namespace povbench {
+
+enum class TableFormat { kMarkdown, kCsv, kLatex };
+// Long: a row per (scenario, planner) with every metric. Wide: a row per
+// planner, success rate and SPL per scenario in columns (for ablations and
+// sweeps with many variants).
+enum class TableLayout { kLong, kWide };
+
+
+// The comparison tables of a report (DESIGN.md section 8): per scenario
+// and planner, n, success rate with its Wilson 95 % interval, SPL, path
+// length over the pairs every planner completed, time to goal, collisions
+// and compute p50 / p95 per action, the best value of each column within a
+// scenario marked (bold in Markdown and LaTeX, a `best` column in CSV);
+// then the paired tests (McNemar exact on success, Wilcoxon signed-rank on
+// path length).
+std::string FormatTables(const Report& report, TableFormat format,
+                         TableLayout layout = TableLayout::kLong);
+
+// Several reports side by side: their episodes in one report, a planner
+// that appears in more than one named `planner@label`.
+Report CombineReports(const std::vector<Report>& reports,
+                      const std::vector<std::string>& labels);
+
+}  // namespace povbench

@@ -1,0 +1,86 @@
+// Closed loop on the world: planners drive the simulated robot to goals.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "test/test_support.h"
+#include "world/sim/pairs.h"
+#include "world/sim/shortest_path.h"
+
+namespace povbench {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+Scenario OpenArena() {
+  return testing::ScenarioFromJson(testing::EmptyArena(30.0, 30.0).dump());
+}
+
+// A row of eight trees across x = 15 from y = 12 to 17.6, 0.3 m apart:
+// too narrow to pass, so a planner must go round an end.
+Scenario WallOfTrees() {
+  nlohmann::json j = testing::EmptyArena(30.0, 30.0);
+  j["obstacles"] = nlohmann::json::array();
+  for (double y = 12.0; y <= 17.61; y += 0.8) {
+    j["obstacles"].push_back({{"shape", "circle"}, {"center", {15.0, y}},
+                              {"radius", 0.25}, {"height", 5.0},
+                              {"class", "tree"}});
+  }
+  return testing::ScenarioFromJson(j.dump());
+}
+
+class EightDirections : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EightDirections, ReachesGoalsAllAround) {
+  const Scenario arena = OpenArena();
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * std::numbers::pi / 4;  // 180 deg is straight behind.
+    const Vector2d goal = Vector2d(15, 15) + 8.0 * Vector2d(std::cos(a), std::sin(a));
+    const EpisodeResult r =
+        testing::RunTestEpisode(arena, {15, 15, 0}, goal, GetParam());
+    EXPECT_EQ(OutcomeName(r.outcome), std::string("success"))
+        << GetParam() << " goal at " << k * 45 << " deg: " << r.reason;
+    EXPECT_EQ(r.collisions, 0);
+  }
+}
+
+TEST_P(EightDirections, GoesAroundAWallOfTrees) {
+  const Scenario s = WallOfTrees();
+  // Facing the wall's middle, and off-centre towards one end.
+  for (double y : {15.0, 16.2}) {
+    const EpisodeResult r =
+        testing::RunTestEpisode(s, {8, y, 0}, {22, y}, GetParam());
+    EXPECT_EQ(OutcomeName(r.outcome), std::string("success"))
+        << GetParam() << " from y = " << y << ": " << r.reason;
+    EXPECT_EQ(r.collisions, 0);
+    EXPECT_GT(r.min_clearance_m, 0.0);
+    // It went round an end of the row, so further than the straight 14 m
+    // (the goal tolerance takes 0.5 m off).
+    EXPECT_GT(r.path_length_m, 14.4);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, EightDirections,
+                         ::testing::Values("povnav", "idwa", "dwa"));
+
+}  // namespace
+}  // namespace povbench
+
+namespace povbench {
+namespace {
+
+TEST(FullKnowledgeDwa, SucceedsOnEveryPairOfEnv1) {
+  const Scenario s = LoadScenario(testing::SourcePath("scenarios/env1.json"));
+  const ShortestPathPlanner planner(s, s.robot.InscribedRadius());
+  for (const EpisodePair& pair : MakePairs(s, planner)) {
+    const EpisodeResult r =
+        testing::RunTestEpisode(s, pair.start, pair.goal, "dwa");
+    EXPECT_EQ(OutcomeName(r.outcome), std::string("success"))
+        << "pair " << pair.index << ": " << r.reason;
+  }
+}
+
+}  // namespace
+}  // namespace povbench

@@ -1,0 +1,158 @@
+// The CI gate on hand-made reports.
+#include "report/gate.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "report/report.h"
+
+namespace povbench {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Two scenarios, one planner, ten pairs each, 8 successes in each, every
+// action about `ms` milliseconds of wall time and `cpu_ms` of CPU time.
+Report Baseline(double ms = 1.0, double cpu_ms = 1.0) {
+  Report r;
+  for (const char* s : {"e1", "e2"}) {
+    for (int pair = 0; pair < 10; ++pair) {
+      EpisodeResult e;
+      e.scenario = s;
+      e.pair = pair;
+      e.planner = "p";
+      e.outcome = pair < 8 ? Outcome::kSuccess : Outcome::kTimeout;
+      e.path_length_m = 10.0;
+      e.optimal_length_m = 9.0;
+      e.spl = e.success() ? 0.9 : 0.0;
+      e.compute_ms = {ms, ms, ms, ms, 50};
+      for (int k = 0; k < 50; ++k) {
+        e.compute_hist.Add(ms);
+        if (cpu_ms >= 0.0) {  // < 0: a report without CPU times
+          e.compute_cpu_hist.Add(cpu_ms);
+        }
+      }
+      r.episodes.push_back(e);
+    }
+  }
+  Summarize(&r);
+  return r;
+}
+
+TEST(Gate, AReportPassesAgainstItself) {
+  const Report base = Baseline();
+  const GateResult g = Gate(base, base, GateRules{}, "r.json");
+  EXPECT_TRUE(g.passed);
+  EXPECT_EQ(g.compared_rows, 3);  // e1, e2 and all.
+  EXPECT_THAT(FormatGate(g), HasSubstr("gate passed: 0 of"));
+}
+
+TEST(Gate, FailsASuccessDropOfTwentyPoints) {
+  const Report base = Baseline();
+  Report worse = base;
+  for (EpisodeResult& e : worse.episodes) {
+    if (e.scenario == "e2" && (e.pair == 0 || e.pair == 1)) {
+      e.outcome = Outcome::kCollision;  // 8/10 -> 6/10 in e2.
+      e.spl = 0.0;
+    }
+  }
+  Summarize(&worse);
+  const GateResult g = Gate(base, worse, GateRules{}, "r.json");
+  EXPECT_FALSE(g.passed);
+  const std::string text = FormatGate(g);
+  EXPECT_THAT(
+      text,
+      HasSubstr(
+          "| **FAIL** | e2 | p | success rate | 0.800 | 0.600 | >= 0.700 |"));
+  EXPECT_THAT(text,
+              HasSubstr("| **FAIL** | e2 | p | collisions | 0 | 2 | <= 0 |"));
+  EXPECT_THAT(text, HasSubstr("| pass | e1 | p | success rate |"));
+  EXPECT_THAT(text, HasSubstr("gate FAILED"));
+}
+
+TEST(Gate, FailsDoubledComputeP95AndSaysWhy) {
+  const Report base = Baseline(1.0, 1.0);
+  const Report slow = Baseline(2.0, 2.0);
+  const GateResult g = Gate(base, slow, GateRules{}, "r.json");
+  EXPECT_FALSE(g.passed);
+  int failed = 0;
+  for (const GateCheck& c : g.checks) {
+    if (!c.passed) {
+      ++failed;
+      EXPECT_EQ(c.rule, "compute p95 ms (cpu)");
+    }
+  }
+  EXPECT_EQ(failed, 3);
+  // Within the ratio it passes: 1.3 x is under the default 1.5 x.
+  EXPECT_TRUE(Gate(base, Baseline(1.3, 1.3), GateRules{}, "r.json").passed);
+}
+
+TEST(Gate, ComputeIsGatedOnCpuTimeUnlessWallIsAskedFor) {
+  // A busy runner: wall time tripled by preemption, CPU time unchanged.
+  const Report base = Baseline(1.0, 1.0);
+  const Report busy = Baseline(3.0, 1.0);
+  EXPECT_TRUE(Gate(base, busy, GateRules{}, "r.json").passed);
+  GateRules wall;
+  wall.compute_clock = "wall";
+  const GateResult g = Gate(base, busy, wall, "r.json");
+  EXPECT_FALSE(g.passed);
+  for (const GateCheck& c : g.checks) {
+    if (!c.passed) {
+      EXPECT_EQ(c.rule, "compute p95 ms");
+    }
+  }
+  // A baseline without CPU times (an older report) falls back to wall time.
+  const GateResult old = Gate(Baseline(1.0, -1.0), busy, GateRules{}, "r.json");
+  EXPECT_FALSE(old.passed);
+  for (const GateCheck& c : old.checks) {
+    if (!c.passed) {
+      EXPECT_EQ(c.rule, "compute p95 ms");
+    }
+  }
+}
+
+TEST(Gate, PairedDropByMcNemarAndRulesOff) {
+  // Ten pairs lost in one scenario of 20 pairs: significant, p = 0.002.
+  Report base;
+  for (int pair = 0; pair < 20; ++pair) {
+    EpisodeResult e;
+    e.scenario = "e1";
+    e.pair = pair;
+    e.planner = "p";
+    e.outcome = Outcome::kSuccess;
+    e.spl = 0.9;
+    base.episodes.push_back(e);
+  }
+  Summarize(&base);
+  Report worse = base;
+  for (int pair = 0; pair < 10; ++pair) {
+    worse.episodes[pair].outcome = Outcome::kStuck;
+  }
+  Summarize(&worse);
+  GateRules rules;
+  rules.success_drop = 0.6;  // Lenient on the rate alone...
+  rules.spl_drop = -1.0;     // ... SPL off ...
+  const GateResult g = Gate(base, worse, rules, "r.json");
+  EXPECT_FALSE(g.passed);  // ... but McNemar still catches it.
+  bool mcnemar_failed = false;
+  for (const GateCheck& c : g.checks) {
+    mcnemar_failed =
+        mcnemar_failed || (!c.passed && c.rule == "paired drop (McNemar)");
+    EXPECT_NE(c.rule, "SPL");
+  }
+  EXPECT_TRUE(mcnemar_failed);
+}
+
+TEST(Gate, ReportsOfAnotherSuiteAreAnError) {
+  Report other = Baseline();
+  for (EpisodeResult& e : other.episodes) {
+    e.scenario = "elsewhere";
+  }
+  Summarize(&other);
+  EXPECT_THROW(Gate(Baseline(), other, GateRules{}, "r.json"), std::exception);
+}
+
+}  // namespace
+}  // namespace povbench

@@ -1,0 +1,151 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "common/json_node.h"
+#include "world/sensors/camera_model.h"
+#include "world/geometry/geometry.h"
+#include "world/scenario/semantic_classes.h"
+
+namespace povbench {
+
+// A scenario (`povbench.scenario/1`, DESIGN.md section 4) as validated
+// structs. LoadScenario() reads and checks a file, runs the generators and
+// leaves every obstacle explicit, so the rest of povbench never sees the
+// generator again.
+
+inline constexpr const char* kScenarioSchema = "povbench.scenario/1";
+
+// A moving obstacle follows its waypoints at constant speed: with `loop` it
+// goes round the closed polygon of waypoints, without it goes back and
+// forth along the open polyline.
+struct Motion {
+  std::vector<Eigen::Vector2d> waypoints;
+  double speed = 0.5;
+  bool loop = true;
+};
+
+enum class ShapeKind { kCircle, kBox, kPolygon };
+
+struct Obstacle {
+  ShapeKind shape = ShapeKind::kCircle;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // Circle and box.
+  double radius = 0.0;                               // Circle.
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();    // Box.
+  double yaw = 0.0;                                  // Box.
+  Polygon outline;  // Box corners or polygon points, CCW; empty for circles.
+  double height = 1.0;
+  uint8_t class_id = 0;
+  std::optional<Motion> motion;
+  std::string source;  // JSON path it came from, for messages.
+
+  bool is_moving() const { return motion.has_value(); }
+  // Distance from a point to this obstacle at its initial place (0 inside).
+  double DistanceTo(const Eigen::Vector2d& p) const;
+  // Radius of the smallest circle about `Centroid()` that holds the shape.
+  double BoundingRadius() const;
+  Eigen::Vector2d Centroid() const;
+};
+
+struct TerrainRegion {
+  uint8_t class_id = 0;
+  Polygon polygon;  // CCW.
+};
+
+struct RobotSpec {
+  Eigen::Vector2d footprint{0.508, 0.430};  // Length (x) by width (y), m.
+  double v_max = 1.0;                       // m/s, |v| <= v_max.
+  double omega_max = 1.5;                   // rad/s.
+  double a_max = 1.0;                       // m/s^2.
+  double alpha_max = 3.0;                   // rad/s^2.
+  double physics_rate = 100.0;              // Hz.
+  double control_rate = 10.0;               // Hz.
+
+  double InscribedRadius() const;
+  double CircumscribedRadius() const;
+};
+
+struct EpisodeSpec {
+  int pairs = 20;
+  uint64_t seed = 1;
+  double min_distance = 8.0;
+  double max_distance = 25.0;
+  double clearance = 0.6;  // Of start and goal from every obstacle.
+  double time_limit = 120.0;
+  double goal_tolerance = 0.5;
+  // "stuck": the distance to the goal has not dropped by stuck_progress
+  // metres within the last stuck_window seconds.
+  double stuck_window = 20.0;
+  double stuck_progress = 0.5;
+};
+
+// The `barn` extension: the BARN challenge's reference path length, from
+// which each episode gets BARN's score (BarnScore()).
+struct BarnSpec {
+  double reference_length_m = 0.0;
+};
+
+// BARN's score of one trial (2024 rule): success * OT / clip(AT, 2 OT, 8 OT)
+// with the optimal time OT = reference length / 2 m/s (the Jackal's top
+// speed) and AT the episode's time, s.
+inline constexpr double kBarnTopSpeed = 2.0;  // m/s, the Jackal's.
+double BarnScore(double reference_length_m, bool success, double time_s);
+
+// A class name at `node` as its id; an unknown name fails naming the known.
+uint8_t ReadClassId(const JsonNode& node);
+
+struct StartGoal {
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // x, y, yaw.
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+};
+
+struct Scenario {
+  std::string file;  // Where it was read from ("" if built in code).
+  std::string name;
+  std::string description;
+  Eigen::Vector2d arena_size{30.0, 30.0};
+  bool walls = true;
+  double wall_height = 1.5;
+  double wall_thickness = 0.5;
+  uint8_t ground_class = 1;  // grass
+  std::vector<TerrainRegion> regions;
+  NavigableTable navigable{};
+  std::vector<std::string> navigable_names;
+  std::vector<Obstacle> obstacles;  // Explicit, then generated.
+  EpisodeSpec episodes;
+  std::vector<StartGoal> pairs;  // Explicit pairs; empty = generate.
+  RobotSpec robot;
+  CameraSpec camera;
+  std::optional<BarnSpec> barn;
+  nlohmann::json source_json;  // The file as read, for provenance.
+
+  bool Contains(const Eigen::Vector2d& p, double margin = 0.0) const;
+  // Distance from p to the nearest static obstacle or wall (inf if none).
+  double StaticClearance(const Eigen::Vector2d& p) const;
+};
+
+// The first static obstacle that the robot's footprint at `pose` (x, y,
+// yaw) overlaps, or nullptr; `*outside` tells whether a footprint corner
+// leaves the arena.
+const Obstacle* FootprintOverlap(const Scenario& scenario,
+                                 const Eigen::Vector3d& pose, bool* outside);
+
+// Reads, validates and generates. Throws InputError naming the file, the
+// JSON path and the problem.
+Scenario LoadScenario(const std::string& file);
+// The same from an already-parsed document; `file` is used in messages and
+// relative paths.
+Scenario ParseScenario(const nlohmann::json& document, const std::string& file);
+
+// Applies a JSON merge patch of overrides (a suite's `overrides`, or the
+// command line's) to a scenario document before it is parsed.
+nlohmann::json ApplyOverrides(nlohmann::json document,
+                              const nlohmann::json& overrides);
+
+}  // namespace povbench
