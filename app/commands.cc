@@ -19,8 +19,10 @@ const std::map<std::string, Command>& Commands() {
   static const std::map<std::string, Command> commands = {
       {"render",
        {RunRenderCommand,
-        "render map|tick|video R.json --episode SCENARIO:PAIR[:PLANNER] --out FILE\n"
-        "      [--planners a,b] [--tick T]; render scenario S.json [--pair K] --out F\n"
+        "render map|tick|video R.json --episode SCENARIO:PAIR[:PLANNER] --out "
+        "FILE\n"
+        "      [--planners a,b] [--tick T]; render scenario S.json [--pair K] "
+        "--out F\n"
         "      maps with trajectories, planning images, episode videos"}},
       {"run",
        {RunRunCommand,
@@ -35,7 +37,8 @@ const std::map<std::string, Command>& Commands() {
       {"import",
        {RunImportCommand,
         "import WORLD.world [--barn] [--path path_N.npy] --out SCENARIO.json\n"
-        "      [--name NAME] [--cylinder-class C] [--box-class C] [--margin M]\n"
+        "      [--name NAME] [--cylinder-class C] [--box-class C] [--margin "
+        "M]\n"
         "      a scenario from a Gazebo world's static cylinders and boxes"}},
       {"merge",
        {RunMergeCommand, "merge --out R.json A.json B.json...   join shards"}},
@@ -48,7 +51,8 @@ const std::map<std::string, Command>& Commands() {
         "      comparison tables (several reports side by side)"}},
       {"view",
        {RunViewCommand,
-        "view SCENARIO.json (--pose x,y,yaw | --pair K) --out DIR\n      the camera's images at a pose or at the start of pair K"}},
+        "view SCENARIO.json (--pose x,y,yaw | --pair K) --out DIR\n      the "
+        "camera's images at a pose or at the start of pair K"}},
   };
   return commands;
 }
@@ -75,7 +79,8 @@ int RunCommand(const std::vector<std::string>& args) {
   }
   const auto it = Commands().find(args[0]);
   if (it == Commands().end()) {
-    throw InputError("povbench", args[0], "unknown command (see povbench --help)");
+    throw InputError("povbench", args[0],
+                     "unknown command (see povbench --help)");
   }
   return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
 }

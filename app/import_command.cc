@@ -1,15 +1,14 @@
-#include "app/commands.h"
-
 #include <iomanip>
 #include <iostream>
 #include <iterator>
 
-#include "common/input_error.h"
 #include "app/cli_args.h"
+#include "app/commands.h"
+#include "common/input_error.h"
 #include "report/report.h"
 #include "world/import/gazebo_import.h"
-#include "world/sim/pairs.h"
 #include "world/scenario/scenario.h"
+#include "world/sim/pairs.h"
 #include "world/sim/shortest_path.h"
 
 namespace povbench {
@@ -22,8 +21,8 @@ std::string Inline(const nlohmann::ordered_json& j) {
   std::string out;
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
-      out += (out.empty() ? "" : ", ") + nlohmann::json(it.key()).dump() + ": " +
-             Inline(it.value());
+      out += (out.empty() ? "" : ", ") + nlohmann::json(it.key()).dump() +
+             ": " + Inline(it.value());
     }
     return "{" + out + "}";
   }
@@ -63,7 +62,8 @@ std::string ObstacleClass(const CliArgs& args, const std::string& option,
   const auto id = FindClassId(name);
   if (!id || *id == kSkyClass) {
     args.Fail("--" + option, "unknown obstacle class \"" + name +
-                                 "\" (known: " + KnownClassNames() + ", not sky)");
+                                 "\" (known: " + KnownClassNames() +
+                                 ", not sky)");
   }
   return name;
 }
@@ -80,8 +80,13 @@ std::string SkippedSummary(const GazeboImport& imported) {
 
 int RunImportCommand(const std::vector<std::string>& argv) {
   const CliArgs args("import", argv,
-                     {{"barn", false}, {"path"}, {"out"}, {"name"},
-                      {"cylinder-class"}, {"box-class"}, {"margin"}});
+                     {{"barn", false},
+                      {"path"},
+                      {"out"},
+                      {"name"},
+                      {"cylinder-class"},
+                      {"box-class"},
+                      {"margin"}});
   if (args.positional().size() != 1) {
     args.Fail("arguments",
               "usage: povbench import WORLD.world [--barn] [--path path_N.npy] "
@@ -109,23 +114,26 @@ int RunImportCommand(const std::vector<std::string>& argv) {
   }
   options.barn = args.Has("barn");
   if (const auto path = args.Value("path")) {
-    options.barn_reference_length_m = BarnReferenceLength(ReadNpy(*path), *path);
+    options.barn_reference_length_m =
+        BarnReferenceLength(ReadNpy(*path), *path);
   }
 
   const GazeboImport imported = ImportGazeboWorld(world, options);
   // Never write a scenario that povbench would refuse: read it back as a
   // scenario and, for BARN, check that the robot can reach the goal.
-  const nlohmann::json document = nlohmann::json::parse(imported.scenario.dump());
+  const nlohmann::json document =
+      nlohmann::json::parse(imported.scenario.dump());
   const Scenario scenario = ParseScenario(document, *out);
   if (!scenario.pairs.empty()) {
-    const ShortestPathPlanner planner(scenario, scenario.robot.InscribedRadius());
+    const ShortestPathPlanner planner(scenario,
+                                      scenario.robot.InscribedRadius());
     MakePairs(scenario, planner);
   }
   WriteFileAtomically(*out, FormatScenario(imported.scenario));
 
   std::cerr << "imported " << imported.cylinders << " cylinders and "
-            << imported.boxes << " boxes from " << world << "; skipped: "
-            << SkippedSummary(imported) << "\n";
+            << imported.boxes << " boxes from " << world
+            << "; skipped: " << SkippedSummary(imported) << "\n";
   if (options.barn_reference_length_m) {
     std::cerr << "BARN reference length " << std::setprecision(9)
               << *options.barn_reference_length_m << " m\n";

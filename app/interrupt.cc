@@ -1,9 +1,9 @@
 #include "app/interrupt.h"
 
+#include <ctime>
+
 #include <pthread.h>
 #include <signal.h>
-
-#include <ctime>
 
 namespace povbench {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "common/input_error.h"
 #include "app/commands.h"
+#include "common/input_error.h"
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -1,9 +1,8 @@
-#include "app/commands.h"
-
 #include <cstdio>
 #include <set>
 
 #include "app/cli_args.h"
+#include "app/commands.h"
 #include "report/report.h"
 
 namespace povbench {
@@ -12,7 +11,8 @@ int RunMergeCommand(const std::vector<std::string>& argv) {
   const CliArgs args("merge", argv, {{"out"}});
   const auto out = args.Value("out");
   if (!out || args.positional().empty()) {
-    args.Fail("arguments", "usage: povbench merge --out R.json A.json B.json...");
+    args.Fail("arguments",
+              "usage: povbench merge --out R.json A.json B.json...");
   }
   std::vector<Report> parts;
   for (const std::string& f : args.positional()) {

@@ -1,8 +1,8 @@
 #include "app/progress.h"
 
-#include <unistd.h>
-
 #include <cstdio>
+
+#include <unistd.h>
 
 namespace povbench {
 
@@ -68,8 +68,7 @@ void ProgressBar::Finish(const RunProgress& p) const {
   if (mode_ == Mode::kBar) {
     std::fprintf(stderr, "\n");
   }
-  std::fprintf(stderr,
-               "povbench: %s %d/%d episodes (%d successes) in %.1f s\n",
+  std::fprintf(stderr, "povbench: %s %d/%d episodes (%d successes) in %.1f s\n",
                p.interrupted ? "interrupted after" : "finished", p.done,
                p.planned, p.successes, SecondsSince(start_));
 }

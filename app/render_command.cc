@@ -1,5 +1,3 @@
-#include "app/commands.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -10,13 +8,14 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "common/input_error.h"
 #include "app/cli_args.h"
+#include "app/commands.h"
 #include "app/plugins.h"
+#include "common/input_error.h"
+#include "engine/prepared_scenario.h"
 #include "render/label_image.h"
 #include "render/map_render.h"
 #include "render/planning_render.h"
-#include "engine/prepared_scenario.h"
 #include "report/report.h"
 #include "world/sim/shortest_path.h"
 
@@ -25,9 +24,12 @@ namespace povbench {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: povbench render map R.json --episode SCENARIO:PAIR [--planners a,b] --out FILE.png\n"
-    "       povbench render tick R.json --episode SCENARIO:PAIR:PLANNER --tick T --out FILE.png\n"
-    "       povbench render video R.json --episode SCENARIO:PAIR [--planners a,b] --out FILE.mp4\n"
+    "usage: povbench render map R.json --episode SCENARIO:PAIR [--planners "
+    "a,b] --out FILE.png\n"
+    "       povbench render tick R.json --episode SCENARIO:PAIR:PLANNER --tick "
+    "T --out FILE.png\n"
+    "       povbench render video R.json --episode SCENARIO:PAIR [--planners "
+    "a,b] --out FILE.mp4\n"
     "       povbench render scenario SCENARIO.json [--pair K] --out FILE.png";
 
 struct EpisodeRef {
@@ -39,7 +41,9 @@ struct EpisodeRef {
 EpisodeRef ParseEpisode(const CliArgs& args, bool need_planner) {
   const auto text = args.Value("episode");
   if (!text) {
-    args.Fail("--episode", "is required (SCENARIO:PAIR[:PLANNER], as a report line names it)");
+    args.Fail(
+        "--episode",
+        "is required (SCENARIO:PAIR[:PLANNER], as a report line names it)");
   }
   std::vector<std::string> parts;
   std::stringstream in(*text);
@@ -48,16 +52,18 @@ EpisodeRef ParseEpisode(const CliArgs& args, bool need_planner) {
     parts.push_back(part);
   }
   EpisodeRef ref;
-  if (parts.size() < 2 || parts.size() > 3 || (need_planner && parts.size() != 3)) {
+  if (parts.size() < 2 || parts.size() > 3 ||
+      (need_planner && parts.size() != 3)) {
     args.Fail("--episode", std::string("expected SCENARIO:PAIR") +
-                               (need_planner ? ":PLANNER" : "[:PLANNER]") + ", got \"" +
-                               *text + "\"");
+                               (need_planner ? ":PLANNER" : "[:PLANNER]") +
+                               ", got \"" + *text + "\"");
   }
   ref.scenario = parts[0];
   char* end = nullptr;
   ref.pair = static_cast<int>(std::strtol(parts[1].c_str(), &end, 10));
   if (parts[1].empty() || *end != '\0') {
-    args.Fail("--episode", "the pair must be a number, got \"" + parts[1] + "\"");
+    args.Fail("--episode",
+              "the pair must be a number, got \"" + parts[1] + "\"");
   }
   if (parts.size() == 3) {
     ref.planner = parts[2];
@@ -76,8 +82,7 @@ struct Replay {
 class Renderer {
  public:
   Renderer(const CliArgs& args, const std::string& report_file)
-      : report_file_(report_file),
-        registry_(RegistryWithPlugins(args)) {
+      : report_file_(report_file), registry_(RegistryWithPlugins(args)) {
     report_ = ReadReport(report_file);
     suite_ = SuiteFromReport(report_.context, report_file, registry_);
   }
@@ -104,7 +109,8 @@ class Renderer {
     }
     if (pair_ < 0) {
       throw InputError(report_file_, "--episode",
-                       "scenario " + ref.scenario + " has no pair " + std::to_string(ref.pair));
+                       "scenario " + ref.scenario + " has no pair " +
+                           std::to_string(ref.pair));
     }
   }
 
@@ -117,7 +123,8 @@ class Renderer {
     }
     std::vector<const PlannerVariant*> out;
     for (const PlannerVariant& v : suite_.planners) {
-      if (names.empty() || std::find(names.begin(), names.end(), v.name) != names.end()) {
+      if (names.empty() ||
+          std::find(names.begin(), names.end(), v.name) != names.end()) {
         out.push_back(&v);
       }
     }
@@ -130,12 +137,14 @@ class Renderer {
 
   // Runs the episode of `variant` again; records the ticks' planning
   // images when `record_ticks`, and tick `wanted` in full.
-  Replay Run(const PlannerVariant& variant, bool record_ticks, int wanted) const {
+  Replay Run(const PlannerVariant& variant, bool record_ticks,
+             int wanted) const {
     Replay replay;
     replay.planner = variant.name;
     EpisodeSetup setup = MakeEpisodeSetup(suite_, prepared_, pair_, variant);
     setup.record_trajectory = true;
-    auto planner = variant.info->create(variant.values, MakePlannerContext(prepared_.scenario));
+    auto planner = variant.info->create(variant.values,
+                                        MakePlannerContext(prepared_.scenario));
     TickCallback on_tick;
     if (record_ticks || wanted >= 0) {
       on_tick = [&](const TickView& t) {
@@ -144,10 +153,11 @@ class Renderer {
         if (!keep) {
           return;
         }
-        cv::Mat image = RenderPlanningImage(t.frame ? t.frame->labels : cv::Mat(),
-                                            *t.observation, *t.trace);
-        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, image.rows - 10},
-                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+        cv::Mat image = RenderPlanningImage(
+            t.frame ? t.frame->labels : cv::Mat(), *t.observation, *t.trace);
+        cv::putText(image, variant.name + "  t = " + Seconds(t.time),
+                    {8, image.rows - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6,
+                    cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
         if (t.tick <= wanted || wanted < 0) {
           replay.tick_image = image;  // The wanted tick, or the last before.
         }
@@ -199,11 +209,12 @@ class Renderer {
     for (const EpisodeResult& e : report_.episodes) {
       if (e.scenario == replayed.scenario && e.pair == replayed.pair &&
           e.planner == replayed.planner && e.outcome != replayed.outcome) {
-        std::fprintf(stderr,
-                     "povbench: warning: %s:%d:%s replays as %s, the report says %s "
-                     "(was it made by another version?)\n",
-                     e.scenario.c_str(), e.pair, e.planner.c_str(),
-                     OutcomeName(replayed.outcome), OutcomeName(e.outcome));
+        std::fprintf(
+            stderr,
+            "povbench: warning: %s:%d:%s replays as %s, the report says %s "
+            "(was it made by another version?)\n",
+            e.scenario.c_str(), e.pair, e.planner.c_str(),
+            OutcomeName(replayed.outcome), OutcomeName(e.outcome));
       }
     }
   }
@@ -236,7 +247,8 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
     Scenario some = scenario;
     const int k = args.IntOr("pair", 0);
     some.episodes.pairs = std::max(some.episodes.pairs, k + 1);
-    const auto pairs = MakePairs(some, ShortestPathPlanner(some, some.robot.InscribedRadius()));
+    const auto pairs = MakePairs(
+        some, ShortestPathPlanner(some, some.robot.InscribedRadius()));
     if (k < 0 || k >= static_cast<int>(pairs.size())) {
       args.Fail("--pair", "no pair " + std::to_string(k));
     }
@@ -253,8 +265,14 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
 
 int RunRenderCommand(const std::vector<std::string>& argv) {
   const CliArgs args("render", argv,
-                     {{"episode"}, {"planners"}, {"tick"}, {"out"}, {"scale"},
-                      {"fps"}, {"pair"}, {"plugin", true, true}});
+                     {{"episode"},
+                      {"planners"},
+                      {"tick"},
+                      {"out"},
+                      {"scale"},
+                      {"fps"},
+                      {"pair"},
+                      {"plugin", true, true}});
   if (args.positional().size() != 2 || !args.Has("out")) {
     args.Fail("arguments", kUsage);
   }
@@ -281,7 +299,8 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
   }
   if (what == "tick") {
     const int tick = args.IntOr("tick", 0);
-    const Replay replay = renderer.Run(*renderer.Planners(args).front(), false, tick);
+    const Replay replay =
+        renderer.Run(*renderer.Planners(args).front(), false, tick);
     Write(out, replay.tick_image);
     std::cout << "wrote " << out << "\n";
     return 0;
@@ -292,25 +311,29 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
     replays.push_back(renderer.Run(*v, true, -1));
   }
   size_t ticks = 0;
-  for (const Replay& r : replays) ticks = std::max(ticks, r.ticks.size());
+  for (const Replay& r : replays)
+    ticks = std::max(ticks, r.ticks.size());
   const double dt = 1.0 / renderer.prepared().scenario.robot.control_rate;
   cv::VideoWriter writer;
   for (size_t t = 0; t < ticks; ++t) {
     cv::Mat map = renderer.Map(replays, t * dt, scale);
     std::vector<cv::Mat> panels;
     for (const Replay& r : replays) {
-      panels.push_back(cv::imdecode(r.ticks[std::min(t, r.ticks.size() - 1)], cv::IMREAD_COLOR));
+      panels.push_back(cv::imdecode(r.ticks[std::min(t, r.ticks.size() - 1)],
+                                    cv::IMREAD_COLOR));
     }
     cv::Mat column;
     cv::vconcat(panels, column);
     // Both sides at the same height.
     const int height = std::max(map.rows, column.rows);
-    cv::Mat frame(height, map.cols + column.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::Mat frame(height, map.cols + column.cols, CV_8UC3,
+                  cv::Scalar(255, 255, 255));
     map.copyTo(frame(cv::Rect(0, 0, map.cols, map.rows)));
     column.copyTo(frame(cv::Rect(map.cols, 0, column.cols, column.rows)));
     if (!writer.isOpened()) {
       writer.open(out, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                  args.IntOr("fps", static_cast<int>(std::lround(1.0 / dt))), frame.size());
+                  args.IntOr("fps", static_cast<int>(std::lround(1.0 / dt))),
+                  frame.size());
       if (!writer.isOpened()) {
         throw InputError(out, "", "cannot open the video writer (mp4v)");
       }

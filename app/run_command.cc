@@ -62,8 +62,8 @@ SuiteChanges ReadChanges(const CliArgs& args) {
     changes.seed = static_cast<uint64_t>(seed);
   }
   if (args.Has("segmentation")) {
-    changes.segmentation = ParseSegmentationSpec(*args.Value("segmentation"),
-                                                 "--segmentation");
+    changes.segmentation =
+        ParseSegmentationSpec(*args.Value("segmentation"), "--segmentation");
   }
   changes.record_trajectories = args.Has("trajectories");
   return changes;
@@ -96,9 +96,16 @@ void PrintSummary(const RunResult& r, const Suite& suite) {
 int Run(const std::string& command, const std::vector<std::string>& argv,
         std::vector<std::string> files, const std::string& default_out) {
   const CliArgs args(command, argv,
-                     {{"out"}, {"jobs"}, {"planners"}, {"pairs"}, {"seed"},
-                      {"segmentation"}, {"shard"}, {"resume", false},
-                      {"plugin", true, true}, {"trajectories", false},
+                     {{"out"},
+                      {"jobs"},
+                      {"planners"},
+                      {"pairs"},
+                      {"seed"},
+                      {"segmentation"},
+                      {"shard"},
+                      {"resume", false},
+                      {"plugin", true, true},
+                      {"trajectories", false},
                       {"quiet", false}});
   for (const std::string& f : args.positional()) {
     files.push_back(f);

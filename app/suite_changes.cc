@@ -10,16 +10,17 @@ void ApplyChanges(const SuiteChanges& changes, Suite* suite) {
   if (!changes.planners.empty()) {
     std::vector<PlannerVariant> kept;
     for (const std::string& name : changes.planners) {
-      auto it = std::find_if(suite->planners.begin(), suite->planners.end(),
-                             [&](const PlannerVariant& v) { return v.name == name; });
+      auto it =
+          std::find_if(suite->planners.begin(), suite->planners.end(),
+                       [&](const PlannerVariant& v) { return v.name == name; });
       if (it == suite->planners.end()) {
         std::string known;
         for (const PlannerVariant& v : suite->planners) {
           known += (known.empty() ? "" : ", ") + v.name;
         }
         throw InputError("povbench run", "--planners",
-                         "no planner variant named \"" + name + "\" (the suite has " +
-                             known + ")");
+                         "no planner variant named \"" + name +
+                             "\" (the suite has " + known + ")");
       }
       kept.push_back(*it);
     }
@@ -38,7 +39,8 @@ void ApplyChanges(const SuiteChanges& changes, Suite* suite) {
   if (changes.segmentation) {
     suite->segmentation = *changes.segmentation;
   }
-  suite->record_trajectories = suite->record_trajectories || changes.record_trajectories;
+  suite->record_trajectories =
+      suite->record_trajectories || changes.record_trajectories;
 }
 
 }  // namespace povbench

@@ -1,9 +1,8 @@
-#include "app/commands.h"
-
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli_args.h"
+#include "app/commands.h"
 #include "app/table_options.h"
 #include "report/table.h"
 
@@ -23,11 +22,13 @@ int RunTableCommand(const std::vector<std::string>& argv) {
   const std::vector<std::string> given = args.List("labels");
   for (size_t i = 0; i < args.positional().size(); ++i) {
     reports.push_back(ReadReport(args.positional()[i]));
-    labels.push_back(i < given.size()
-                         ? given[i]
-                         : std::filesystem::path(args.positional()[i]).stem().string());
+    labels.push_back(
+        i < given.size()
+            ? given[i]
+            : std::filesystem::path(args.positional()[i]).stem().string());
   }
-  const Report report = reports.size() == 1 ? reports[0] : CombineReports(reports, labels);
+  const Report report =
+      reports.size() == 1 ? reports[0] : CombineReports(reports, labels);
   std::cout << FormatTables(report, format, layout);
   return 0;
 }

@@ -1,5 +1,3 @@
-#include "app/commands.h"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -7,13 +5,14 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "common/input_error.h"
 #include "app/cli_args.h"
+#include "app/commands.h"
+#include "common/input_error.h"
 #include "render/label_image.h"
+#include "world/scenario/scenario.h"
 #include "world/sensors/camera_renderer.h"
 #include "world/sim/pairs.h"
 #include "world/sim/shortest_path.h"
-#include "world/scenario/scenario.h"
 #include "world/sim/terrain_map.h"
 #include "world/sim/world.h"
 
@@ -54,15 +53,15 @@ int RunViewCommand(const std::vector<std::string>& argv) {
     const ShortestPathPlanner planner(some, some.robot.InscribedRadius());
     const std::vector<EpisodePair> pairs = MakePairs(some, planner);
     if (k < 0 || k >= static_cast<int>(pairs.size())) {
-      args.Fail("--pair", "no pair " + std::to_string(k) + " (the scenario has " +
+      args.Fail("--pair", "no pair " + std::to_string(k) +
+                              " (the scenario has " +
                               std::to_string(pairs.size()) + ")");
     }
     pose = {pairs[k].start.x(), pairs[k].start.y(), pairs[k].start.z()};
   }
   bool outside = false;
-  const Obstacle* hit =
-      FootprintOverlap(scenario, Eigen::Vector3d(pose[0], pose[1], pose[2]),
-                       &outside);
+  const Obstacle* hit = FootprintOverlap(
+      scenario, Eigen::Vector3d(pose[0], pose[1], pose[2]), &outside);
   if (outside) {
     args.Fail("--pose", "the robot's footprint leaves the arena");
   }

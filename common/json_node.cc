@@ -69,7 +69,9 @@ std::string JsonNode::ChildPath(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
-std::string JsonNode::TypeName() const { return value_->type_name(); }
+std::string JsonNode::TypeName() const {
+  return value_->type_name();
+}
 
 void JsonNode::Fail(const std::string& problem) const {
   throw InputError(file_, path_.empty() ? "(top level)" : path_, problem);

@@ -37,7 +37,9 @@ double Rng::Uniform() {
   return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
 }
 
-double Rng::Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+double Rng::Uniform(double lo, double hi) {
+  return lo + (hi - lo) * Uniform();
+}
 
 int Rng::UniformInt(int n) {
   // Lemire's multiply-shift; the bias for n << 2^64 is negligible.
@@ -50,8 +52,7 @@ double Rng::Normal() {
   // Box-Muller; 1 - Uniform() is in (0, 1], so the log is finite.
   const double u1 = 1.0 - Uniform();
   const double u2 = Uniform();
-  return std::sqrt(-2.0 * std::log(u1)) *
-         std::cos(2.0 * std::numbers::pi * u2);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 }  // namespace povbench

@@ -4,13 +4,13 @@
 #include <functional>
 #include <string>
 
-#include "report/episode_result.h"
-#include "world/sensors/odometry.h"
 #include "planners/api/planner.h"
-#include "world/sensors/camera_renderer.h"
-#include "world/sim/pairs.h"
+#include "report/episode_result.h"
 #include "world/scenario/scenario.h"
+#include "world/sensors/camera_renderer.h"
+#include "world/sensors/odometry.h"
 #include "world/sensors/segmentation.h"
+#include "world/sim/pairs.h"
 #include "world/sim/terrain_map.h"
 
 namespace povbench {

@@ -12,10 +12,12 @@ PreparedScenario PrepareScenario(const SuiteScenario& s, uint64_t suite_seed) {
   PreparedScenario p;
   p.scenario = ParseScenario(s.document, s.path);
   if (suite_seed != 0) {
-    p.scenario.episodes.seed = DeriveSeed(p.scenario.episodes.seed, {suite_seed});
+    p.scenario.episodes.seed =
+        DeriveSeed(p.scenario.episodes.seed, {suite_seed});
   }
   p.terrain = std::make_unique<TerrainMap>(p.scenario);
-  const ShortestPathPlanner planner(p.scenario, p.scenario.robot.InscribedRadius());
+  const ShortestPathPlanner planner(p.scenario,
+                                    p.scenario.robot.InscribedRadius());
   p.pairs = MakePairs(p.scenario, planner);
   return p;
 }
@@ -38,8 +40,9 @@ EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,
   setup.odometry = suite.odometry;
   // The same stream for every planner on a pair, whatever the threads,
   // order or shard.
-  setup.seed = DeriveSeed(suite.seed, {HashString(ps.scenario.name),
-                                       static_cast<uint64_t>(setup.pair.index)});
+  setup.seed = DeriveSeed(
+      suite.seed,
+      {HashString(ps.scenario.name), static_cast<uint64_t>(setup.pair.index)});
   setup.record_trajectory = suite.record_trajectories;
   return setup;
 }
@@ -71,7 +74,8 @@ Suite SuiteFromReport(const nlohmann::json& context, const std::string& file,
     v.type = p.At("type").String();
     v.info = &registry.Get(v.type, file, p.path() + ".type");
     v.params = p.raw().value("params", nlohmann::json::object());
-    v.values = ResolveParams(v.info->params, v.params, file, p.path() + ".params");
+    v.values =
+        ResolveParams(v.info->params, v.params, file, p.path() + ".params");
     suite.planners.push_back(std::move(v));
   }
   return suite;

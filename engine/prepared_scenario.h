@@ -5,8 +5,8 @@
 
 #include "engine/episode.h"
 #include "engine/suite.h"
-#include "world/sim/pairs.h"
 #include "world/scenario/scenario.h"
+#include "world/sim/pairs.h"
 #include "world/sim/terrain_map.h"
 
 namespace povbench {

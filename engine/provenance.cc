@@ -1,7 +1,5 @@
 #include "engine/provenance.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <ctime>
 #include <fstream>
@@ -10,8 +8,9 @@
 #include <thread>
 
 #include "common/random.h"
-#include "world/sensors/sensor_specs.h"
 #include "povbench/build_info.h"
+#include "world/sensors/sensor_specs.h"
+#include <unistd.h>
 
 namespace povbench {
 
@@ -40,8 +39,8 @@ std::string Host() {
 }
 
 std::string UtcNow() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(
-      std::chrono::system_clock::now());
+  const std::time_t now =
+      std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
   gmtime_r(&now, &tm);
   std::ostringstream out;

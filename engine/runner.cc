@@ -27,9 +27,9 @@ struct Task {
 };
 
 int JobCount(int requested) {
-  return std::max(1, requested > 0
-                         ? requested
-                         : static_cast<int>(std::thread::hardware_concurrency()));
+  return std::max(
+      1, requested > 0 ? requested
+                       : static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 // Runs `work(i)` for i in [0, n) on up to `jobs` threads, each taking the
@@ -132,8 +132,8 @@ class Collector {
   }
 
   void OpenJournal() {
-    journal_ = std::make_unique<Journal>(
-        options_.out, context_.value("run_fingerprint", ""));
+    journal_ = std::make_unique<Journal>(options_.out,
+                                         context_.value("run_fingerprint", ""));
   }
 
   void Add(EpisodeResult episode) {
@@ -199,8 +199,8 @@ RunResult RunSuite(const Suite& suite, const RunOptions& options,
   const auto start = Clock::now();
   RunResult result;
   nlohmann::json context = BuildContext(suite, options.command);
-  context["shard"] = std::to_string(options.shard + 1) + "/" +
-                     std::to_string(options.shards);
+  context["shard"] =
+      std::to_string(options.shard + 1) + "/" + std::to_string(options.shards);
   std::vector<EpisodeResult> previous;
   if (options.resume) {
     previous = FinishedEpisodes(options.out, context["run_fingerprint"]);
@@ -237,8 +237,7 @@ RunResult RunSuite(const Suite& suite, const RunOptions& options,
   result.interrupted =
       cancel.load() && result.ran + result.skipped < result.planned;
   collector.Finish();
-  result.wall_s =
-      std::chrono::duration<double>(Clock::now() - start).count();
+  result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }
 

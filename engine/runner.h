@@ -22,7 +22,7 @@ using ProgressCallback = std::function<void(const RunProgress&)>;
 
 struct RunOptions {
   std::string out = "reports/latest.json";
-  int jobs = 0;  // 0: the number of cores.
+  int jobs = 0;   // 0: the number of cores.
   int shard = 0;  // 0-based.
   int shards = 1;
   bool resume = false;  // Skip the episodes `out` and its journal hold.

@@ -8,7 +8,9 @@ namespace povbench {
 
 nlohmann::json ScenarioGeometry(const Scenario& s,
                                 const std::vector<EpisodePair>& pairs) {
-  auto point = [](const Eigen::Vector2d& p) { return nlohmann::json{p.x(), p.y()}; };
+  auto point = [](const Eigen::Vector2d& p) {
+    return nlohmann::json{p.x(), p.y()};
+  };
   nlohmann::json obstacles = nlohmann::json::array();
   for (const Obstacle& o : s.obstacles) {
     nlohmann::json j = {{"class", std::string(ClassById(o.class_id).name)},
@@ -20,19 +22,23 @@ nlohmann::json ScenarioGeometry(const Scenario& s,
     } else {
       j["shape"] = "polygon";
       j["points"] = nlohmann::json::array();
-      for (const Eigen::Vector2d& p : o.outline) j["points"].push_back(point(p));
+      for (const Eigen::Vector2d& p : o.outline)
+        j["points"].push_back(point(p));
     }
     if (o.is_moving()) {
       j["waypoints"] = nlohmann::json::array();
-      for (const Eigen::Vector2d& p : o.motion->waypoints) j["waypoints"].push_back(point(p));
+      for (const Eigen::Vector2d& p : o.motion->waypoints)
+        j["waypoints"].push_back(point(p));
     }
     obstacles.push_back(std::move(j));
   }
   nlohmann::json regions = nlohmann::json::array();
   for (const TerrainRegion& r : s.regions) {
     nlohmann::json poly = nlohmann::json::array();
-    for (const Eigen::Vector2d& p : r.polygon) poly.push_back(point(p));
-    regions.push_back({{"class", std::string(ClassById(r.class_id).name)}, {"polygon", poly}});
+    for (const Eigen::Vector2d& p : r.polygon)
+      poly.push_back(point(p));
+    regions.push_back({{"class", std::string(ClassById(r.class_id).name)},
+                       {"polygon", poly}});
   }
   nlohmann::json pair_list = nlohmann::json::array();
   for (const EpisodePair& p : pairs) {

@@ -7,8 +7,8 @@
 
 #include "common/input_error.h"
 #include "common/json_node.h"
-#include "world/sensors/sensor_specs.h"
 #include "world/scenario/scenario.h"
+#include "world/sensors/sensor_specs.h"
 
 namespace povbench {
 

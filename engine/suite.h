@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "world/sensors/odometry.h"
 #include "planners/registry/registry.h"
+#include "world/sensors/odometry.h"
 #include "world/sensors/segmentation.h"
 
 namespace povbench {
@@ -20,13 +20,13 @@ struct PlannerVariant {
   std::string name;
   std::string type;
   nlohmann::json params = nlohmann::json::object();  // As given (after sweep).
-  ParamValues values;                                 // Resolved.
+  ParamValues values;                                // Resolved.
   const PlannerInfo* info = nullptr;
 };
 
 struct SuiteScenario {
-  std::string path;          // As resolved (relative to the suite file).
-  nlohmann::json document;   // The scenario file with the overrides applied.
+  std::string path;         // As resolved (relative to the suite file).
+  nlohmann::json document;  // The scenario file with the overrides applied.
 };
 
 // A suite (`povbench.suite/1`, DESIGN.md section 4): scenarios, planner

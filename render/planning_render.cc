@@ -10,7 +10,9 @@ namespace povbench {
 
 namespace {
 
-cv::Scalar Bgr(const TraceColor& c) { return cv::Scalar(c.b, c.g, c.r); }
+cv::Scalar Bgr(const TraceColor& c) {
+  return cv::Scalar(c.b, c.g, c.r);
+}
 
 // Image point of a trace point: as is in the image frame; through the
 // ground calibration in the body frame (nullopt when not in front).
@@ -69,10 +71,10 @@ cv::Mat RenderPlanningImage(const cv::Mat& labels, const Observation& obs,
   cv::Mat base = !trace.image.empty() ? trace.image : obs.mask;
   // A planner that uses no image still gets a canvas of the camera's size,
   // where its body-frame trace is drawn through the calibration.
-  const cv::Size size = !labels.empty() ? labels.size()
-                        : obs.camera != nullptr
-                            ? cv::Size(obs.camera->width(), obs.camera->height())
-                            : cv::Size(640, 480);
+  const cv::Size size = !labels.empty()         ? labels.size()
+                        : obs.camera != nullptr ? cv::Size(obs.camera->width(),
+                                                           obs.camera->height())
+                                                : cv::Size(640, 480);
   cv::Mat planning;
   if (base.empty()) {
     planning = cv::Mat(size, CV_8UC3, cv::Scalar(40, 40, 40));

@@ -193,7 +193,9 @@ nlohmann::json ToJson(const EpisodeResult& r) {
     // that 17 significant digits take.
     // Dividing by the scale (not multiplying by its inverse) gives the
     // double nearest the decimal, which prints short.
-    const auto round = [](double x, double scale) { return std::round(x * scale) / scale; };
+    const auto round = [](double x, double scale) {
+      return std::round(x * scale) / scale;
+    };
     for (const TrajectorySample& s : r.trajectory) {
       t.push_back({round(s.t, 1e3), round(s.x, 1e4), round(s.y, 1e4),
                    round(s.yaw, 1e5), round(s.v, 1e4), round(s.omega, 1e4)});

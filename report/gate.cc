@@ -4,9 +4,9 @@
 #include <map>
 #include <sstream>
 
+#include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "common/json_node.h"
-#include "common/fixed_text.h"
 #include "report/stats.h"
 
 namespace povbench {

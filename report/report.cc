@@ -27,7 +27,9 @@ std::string PairKey(const std::string& scenario, int pair) {
   return scenario + "\x1f" + std::to_string(pair);
 }
 
-std::string PairKey(const EpisodeResult& e) { return PairKey(e.scenario, e.pair); }
+std::string PairKey(const EpisodeResult& e) {
+  return PairKey(e.scenario, e.pair);
+}
 
 void ExpectSameRun(const Report& report, const std::string& fingerprint,
                    const std::string& file, const std::string& advice) {

@@ -48,8 +48,9 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
   }
   std::vector<size_t> order(d.size());
   std::iota(order.begin(), order.end(), size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](size_t a, size_t b) { return std::abs(d[a]) < std::abs(d[b]); });
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return std::abs(d[a]) < std::abs(d[b]);
+  });
   std::vector<double> rank(d.size());
   double tie_term = 0.0;  // Sum of t^3 - t over tie groups.
   bool ties = false;
@@ -88,7 +89,8 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
       }
     }
     const double all = std::pow(2.0, n);
-    const int w = static_cast<int>(std::lround(std::min(r.w_plus, total - r.w_plus)));
+    const int w =
+        static_cast<int>(std::lround(std::min(r.w_plus, total - r.w_plus)));
     double tail = 0.0;
     for (int s = 0; s <= w; ++s) {
       tail += count[s];
@@ -98,7 +100,8 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
     return r;
   }
   const double mean = total / 2.0;
-  const double variance = n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tie_term / 48.0;
+  const double variance =
+      n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tie_term / 48.0;
   if (variance <= 0.0) {
     return r;
   }

@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "common/input_error.h"
 #include "common/fixed_text.h"
+#include "common/input_error.h"
 
 namespace povbench {
 

@@ -1,8 +1,5 @@
 #include "test/test_support.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +8,8 @@
 #include "engine/episode.h"
 #include "planners/registry/registry.h"
 #include "world/sim/shortest_path.h"
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace povbench::testing {
 
@@ -34,12 +33,13 @@ EpisodeResult RunTestEpisode(const Scenario& scenario,
                              bool record_trajectory) {
   const PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   const PlannerInfo& info = registry.Get(planner_type, "test", "planner");
-  const ParamValues values = ResolveParams(info.params, params, "test", "params");
+  const ParamValues values =
+      ResolveParams(info.params, params, "test", "params");
   const RobotSpec& r = scenario.robot;
-  const PlannerContext context{CameraModel(scenario.camera),
-                               {r.footprint, r.v_max, r.omega_max, r.a_max,
-                                r.alpha_max},
-                               1.0 / r.control_rate};
+  const PlannerContext context{
+      CameraModel(scenario.camera),
+      {r.footprint, r.v_max, r.omega_max, r.a_max, r.alpha_max},
+      1.0 / r.control_rate};
   auto planner = info.create(values, context);
   const TerrainMap terrain(scenario);
   EpisodeSetup setup;
@@ -62,8 +62,7 @@ std::string SourcePath(const std::string& relative) {
 
 std::string TempDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("povbench-test-" + name + "-" +
-                    std::to_string(::getpid()));
+                   ("povbench-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -77,8 +76,8 @@ CommandResult RunPovbench(const std::string& arguments) {
   if (fd >= 0) {
     ::close(fd);
   }
-  const std::string command = std::string(POVBENCH_BINARY) + " " + arguments +
-                              " 2>" + err_file;
+  const std::string command =
+      std::string(POVBENCH_BINARY) + " " + arguments + " 2>" + err_file;
   CommandResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) {

@@ -20,23 +20,29 @@ std::string Format(double x) {
 
 ParamSpec ParamSpec::Number(std::string name, double value, double lo,
                             double hi, std::string doc) {
-  return {std::move(name), ParamKind::kNumber, value, lo, hi, {}, std::move(doc)};
+  return {std::move(name), ParamKind::kNumber, value, lo, hi, {},
+          std::move(doc)};
 }
 
 ParamSpec ParamSpec::Integer(std::string name, int value, int lo, int hi,
                              std::string doc) {
-  return {std::move(name), ParamKind::kInteger, static_cast<double>(value),
-          static_cast<double>(lo), static_cast<double>(hi), {}, std::move(doc)};
+  return {std::move(name),
+          ParamKind::kInteger,
+          static_cast<double>(value),
+          static_cast<double>(lo),
+          static_cast<double>(hi),
+          {},
+          std::move(doc)};
 }
 
 ParamSpec ParamSpec::Boolean(std::string name, bool value, std::string doc) {
-  return {std::move(name), ParamKind::kBoolean, value ? 1.0 : 0.0, 0.0, 1.0,
-          {}, std::move(doc)};
+  return {std::move(name), ParamKind::kBoolean, value ? 1.0 : 0.0, 0.0, 1.0, {},
+          std::move(doc)};
 }
 
 ParamSpec ParamSpec::Choice(std::string name, std::vector<std::string> choices,
                             std::string doc) {
-  return {std::move(name), ParamKind::kChoice, 0.0, 0.0, 0.0,
+  return {std::move(name),    ParamKind::kChoice, 0.0, 0.0, 0.0,
           std::move(choices), std::move(doc)};
 }
 
@@ -62,8 +68,7 @@ std::string ParamSpec::RangeText() const {
       }
       return text;
     }
-    default:
-    {
+    default: {
       // Built piecewise: "[" + string trips a GCC 12 -Wrestrict false alarm.
       std::string text(1, '[');
       text += Format(min_value);
@@ -177,9 +182,9 @@ ParamValues ResolveParams(const std::vector<ParamSpec>& specs,
           ok = ok || c == choice;
         }
         if (!ok) {
-          throw InputError(file, place,
-                           "expected one of " + spec->RangeText() + ", got " +
-                               v.dump());
+          throw InputError(
+              file, place,
+              "expected one of " + spec->RangeText() + ", got " + v.dump());
         }
         values.SetChoice(spec->name, choice);
         break;
@@ -194,9 +199,9 @@ ParamValues ResolveParams(const std::vector<ParamSpec>& specs,
           throw InputError(file, place, "expected an integer, got " + v.dump());
         }
         if (!(x >= spec->min_value && x <= spec->max_value)) {
-          throw InputError(file, place,
-                           "value " + v.dump() + " is outside " +
-                               spec->RangeText());
+          throw InputError(
+              file, place,
+              "value " + v.dump() + " is outside " + spec->RangeText());
         }
         values.SetNumber(spec->name, x);
         break;

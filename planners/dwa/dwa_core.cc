@@ -21,7 +21,8 @@ Window DynamicWindow(double v, double omega, const RobotLimits& robot,
     w.v_lo = w.v_hi = std::clamp(v, v_min, robot.v_max);
   }
   if (w.omega_lo > w.omega_hi) {
-    w.omega_lo = w.omega_hi = std::clamp(omega, -robot.omega_max, robot.omega_max);
+    w.omega_lo = w.omega_hi =
+        std::clamp(omega, -robot.omega_max, robot.omega_max);
   }
   return w;
 }
@@ -41,7 +42,8 @@ std::vector<double> Samples(double lo, double hi, int n) {
 
 double Heading(const FootprintPose& end, const Vector2d& goal) {
   const double to_goal = std::atan2(goal.y() - end.y, goal.x() - end.x);
-  const double error = std::remainder(to_goal - end.yaw, 2.0 * std::numbers::pi);
+  const double error =
+      std::remainder(to_goal - end.yaw, 2.0 * std::numbers::pi);
   return 1.0 - std::abs(error) / std::numbers::pi;
 }
 
@@ -58,11 +60,13 @@ DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
   const double hx = 0.5 * robot.footprint.x() + config.margin;
   const double hy = 0.5 * robot.footprint.y() + config.margin;
   const Window window = DynamicWindow(v, omega, robot, dt, config.v_min);
-  const int steps = std::max(1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
+  const int steps = std::max(
+      1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
   std::vector<FootprintPose> poses(steps);
   std::vector<double> clearances;
   for (double cv : Samples(window.v_lo, window.v_hi, config.v_samples)) {
-    for (double cw : Samples(window.omega_lo, window.omega_hi, config.omega_samples)) {
+    for (double cw :
+         Samples(window.omega_lo, window.omega_hi, config.omega_samples)) {
       Candidate c;
       c.v = cv;
       c.omega = cw;
@@ -129,8 +133,10 @@ DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
   // No admissible arc: turn in place towards the side whose rotation keeps
   // more clearance (tie: towards the goal).
   const double probe = 0.35;  // rad, about 20 degrees
-  const double left = field.Clearance({0.0, 0.0, probe}, hx, hy, config.clearance_cap);
-  const double right = field.Clearance({0.0, 0.0, -probe}, hx, hy, config.clearance_cap);
+  const double left =
+      field.Clearance({0.0, 0.0, probe}, hx, hy, config.clearance_cap);
+  const double right =
+      field.Clearance({0.0, 0.0, -probe}, hx, hy, config.clearance_cap);
   double side = left > right ? 1.0 : (right > left ? -1.0 : 0.0);
   if (side == 0.0) {
     side = goal.y() >= 0.0 ? 1.0 : -1.0;
@@ -149,11 +155,13 @@ void TraceCandidates(const DwaConfig& config, const DwaDecision& decision,
       hi = std::max(hi, c.score);
     }
   }
-  const int steps = std::max(1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
+  const int steps = std::max(
+      1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
   for (size_t i = 0; i < decision.candidates.size(); ++i) {
     const Candidate& c = decision.candidates[i];
     TracePolyline line;
-    line.name = c.rejection == Rejection::kNone ? "arc" : "arc_rejected_collision";
+    line.name =
+        c.rejection == Rejection::kNone ? "arc" : "arc_rejected_collision";
     line.frame = TraceFrame::kBody;
     line.points.emplace_back(0.0, 0.0);
     for (int k = 0; k < steps; ++k) {
@@ -168,7 +176,8 @@ void TraceCandidates(const DwaConfig& config, const DwaDecision& decision,
     line.thickness = static_cast<int>(i) == decision.best ? 3 : 1;
     trace->lines.push_back(std::move(line));
   }
-  trace->scalars["candidates"] = static_cast<double>(decision.candidates.size());
+  trace->scalars["candidates"] =
+      static_cast<double>(decision.candidates.size());
   trace->scalars["rejected_collision"] = decision.rejected_collision;
   trace->notes["mode"] = decision.mode;
 }

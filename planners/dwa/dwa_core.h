@@ -5,10 +5,10 @@
 
 #include <Eigen/Core>
 
-#include "planners/motion/arc.h"
-#include "planners/motion/obstacle_field.h"
 #include "planners/api/observation.h"
 #include "planners/api/trace.h"
+#include "planners/motion/arc.h"
+#include "planners/motion/obstacle_field.h"
 
 namespace povbench::dwa {
 
@@ -23,17 +23,17 @@ using motion::ShapeObstacleField;
 struct DwaConfig {
   int v_samples = 11;
   int omega_samples = 21;
-  double sim_time = 2.0;   // s, arc roll-out horizon
-  double sim_dt = 0.1;     // s, roll-out time step
+  double sim_time = 2.0;  // s, arc roll-out horizon
+  double sim_dt = 0.1;    // s, roll-out time step
   // Each planner tunes its own weights on the held-out tuning pairs (see
   // planners/dwa/README.md); these are the full-knowledge DWA's.
   double heading_weight = 0.35;   // alpha
   double clearance_weight = 0.3;  // beta
   double velocity_weight = 1.0;   // gamma
-  double clearance_cap = 1.5;  // m: "no obstacle on the arc" counts as this
-  double margin = 0.05;        // m added around the footprint
-  double v_min = 0.0;          // no reversing: the camera looks forward
-  double turn_rate = 0.8;      // fraction of omega_max when no arc is safe
+  double clearance_cap = 1.5;     // m: "no obstacle on the arc" counts as this
+  double margin = 0.05;           // m added around the footprint
+  double v_min = 0.0;             // no reversing: the camera looks forward
+  double turn_rate = 0.8;         // fraction of omega_max when no arc is safe
 };
 
 // The velocities reachable within one control period from the measured
@@ -49,8 +49,8 @@ enum class Rejection { kNone, kCollision };
 struct Candidate {
   double v = 0.0;
   double omega = 0.0;
-  double clearance = 0.0;              // m along the arc, capped
-  double collision_time = -1.0;        // s, -1 when the arc stays clear
+  double clearance = 0.0;        // m along the arc, capped
+  double collision_time = -1.0;  // s, -1 when the arc stays clear
   Rejection rejection = Rejection::kNone;
   double heading = 0.0;   // in [0, 1], 1 = facing the goal at the end
   double velocity = 0.0;  // v / v_max

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "planners/dwa/dwa_core.h"
 #include "planners/api/params.h"
+#include "planners/dwa/dwa_core.h"
 
 namespace povbench::dwa {
 

@@ -2,9 +2,9 @@
 
 #include <vector>
 
+#include "planners/api/planner.h"
 #include "planners/dwa/dwa_core.h"
 #include "planners/dwa/dwa_params.h"
-#include "planners/api/planner.h"
 
 namespace povbench {
 

@@ -53,11 +53,14 @@ int Act(void* state, const PovbenchObservation* o, PovbenchAction* action,
   action->omega = std::fmax(-o->omega_max, std::fmin(o->omega_max, omega));
   const bool facing = std::fabs(bearing) < 0.5;
   const bool arrived = std::hypot(o->goal_x, o->goal_y) <= o->goal_tolerance;
-  action->v = (facing && !arrived && ClearAhead(o)) ? self->speed * o->v_max : 0.0;
+  action->v =
+      (facing && !arrived && ClearAhead(o)) ? self->speed * o->v_max : 0.0;
   return 0;
 }
 
-void Destroy(void* state) { delete static_cast<GoalSeeker*>(state); }
+void Destroy(void* state) {
+  delete static_cast<GoalSeeker*>(state);
+}
 
 const PovbenchPlannerInfo kPlanners[] = {
     {"goal-seeker", "Example plugin: turn to the goal, drive when clear",
@@ -68,7 +71,9 @@ const PovbenchPlannerInfo kPlanners[] = {
 
 extern "C" {
 
-uint32_t povbench_plugin_abi_version(void) { return POVBENCH_PLUGIN_ABI_VERSION; }
+uint32_t povbench_plugin_abi_version(void) {
+  return POVBENCH_PLUGIN_ABI_VERSION;
+}
 
 const PovbenchPlannerInfo* povbench_plugin_planners(size_t* count) {
   *count = sizeof(kPlanners) / sizeof(kPlanners[0]);

@@ -2,9 +2,9 @@
 
 #include <vector>
 
+#include "planners/api/planner.h"
 #include "planners/dwa/dwa_core.h"
 #include "planners/motion/point_memory.h"
-#include "planners/api/planner.h"
 #include "planners/vision/mask_filter.h"
 
 namespace povbench {

@@ -11,7 +11,8 @@ std::vector<Eigen::Vector2d> ImageObstaclePoints(const std::vector<int>& psi,
                                                  const CameraModel& camera,
                                                  double merge) {
   if (depth.type() != CV_32F || depth.cols != static_cast<int>(psi.size())) {
-    throw std::invalid_argument("i-DWA needs a CV_32F depth image of the mask's size");
+    throw std::invalid_argument(
+        "i-DWA needs a CV_32F depth image of the mask's size");
   }
   std::vector<Eigen::Vector2d> points;
   std::unordered_set<int64_t> seen;
@@ -27,8 +28,9 @@ std::vector<Eigen::Vector2d> ImageObstaclePoints(const std::vector<int>& psi,
     }
     const Eigen::Vector3d p = camera.BackProject(u + 0.5, v + 0.5, d);
     // Deduplicate on a grid of the merge size.
-    const int64_t key = (static_cast<int64_t>(std::floor(p.x() / merge)) << 32) ^
-                        static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.y() / merge)));
+    const int64_t key =
+        (static_cast<int64_t>(std::floor(p.x() / merge)) << 32) ^
+        static_cast<uint32_t>(static_cast<int32_t>(std::floor(p.y() / merge)));
     if (seen.insert(key).second) {
       points.emplace_back(p.x(), p.y());
     }

@@ -35,8 +35,8 @@ double RectPointDistance(double hx, double hy, const Vector2d& local) {
 double SegmentPointDistance(const Vector2d& a, const Vector2d& b,
                             const Vector2d& p) {
   const Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300),
-                              0.0, 1.0);
+  const double t = std::clamp(
+      (p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
   return (a + t * ab - p).norm();
 }
 

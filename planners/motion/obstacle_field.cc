@@ -7,7 +7,8 @@ namespace povbench::motion {
 
 using Eigen::Vector2d;
 
-PointObstacleField::PointObstacleField(std::vector<Vector2d> points, double cell)
+PointObstacleField::PointObstacleField(std::vector<Vector2d> points,
+                                       double cell)
     : points_(std::move(points)), cell_(cell) {
   if (points_.empty()) {
     return;
@@ -37,10 +38,16 @@ double PointObstacleField::Clearance(const FootprintPose& pose, double hx,
   // Points farther than circumscribed radius + cap from the centre cannot
   // be nearer than cap to the footprint.
   const double reach = std::hypot(hx, hy) + cap;
-  const int x0 = std::max(0, static_cast<int>(std::floor((pose.x - reach - origin_.x()) / cell_)));
-  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((pose.x + reach - origin_.x()) / cell_)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((pose.y - reach - origin_.y()) / cell_)));
-  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((pose.y + reach - origin_.y()) / cell_)));
+  const int x0 = std::max(
+      0, static_cast<int>(std::floor((pose.x - reach - origin_.x()) / cell_)));
+  const int x1 = std::min(
+      nx_ - 1,
+      static_cast<int>(std::floor((pose.x + reach - origin_.x()) / cell_)));
+  const int y0 = std::max(
+      0, static_cast<int>(std::floor((pose.y - reach - origin_.y()) / cell_)));
+  const int y1 = std::min(
+      ny_ - 1,
+      static_cast<int>(std::floor((pose.y + reach - origin_.y()) / cell_)));
   double best = cap;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
@@ -82,10 +89,14 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   Vector2d lo, hi;
   ArcBox(poses, std::hypot(hx, hy) + cap, &lo, &hi);
   near_.clear();
-  const int x0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_)));
-  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_)));
-  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_)));
+  const int x0 =
+      std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_)));
+  const int x1 = std::min(
+      nx_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_)));
+  const int y0 =
+      std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_)));
+  const int y1 = std::min(
+      ny_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_)));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       for (int i : cells_[static_cast<size_t>(y) * nx_ + x]) {
@@ -104,7 +115,8 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
           (circumscribed + best) * (circumscribed + best)) {
         continue;
       }
-      best = std::min(best, FootprintPointDistance(poses[k], hx, hy, points_[i]));
+      best =
+          std::min(best, FootprintPointDistance(poses[k], hx, hy, points_[i]));
       if (best == 0.0) {
         break;
       }
@@ -149,9 +161,9 @@ double ShapeObstacleField::Clearance(const FootprintPose& pose, double hx,
       continue;
     }
     const ReferenceObstacle& s = shapes_[i];
-    const double d = s.is_circle
-                         ? FootprintCircleDistance(pose, hx, hy, s.center, s.radius)
-                         : FootprintPolygonDistance(pose, hx, hy, s.polygon);
+    const double d =
+        s.is_circle ? FootprintCircleDistance(pose, hx, hy, s.center, s.radius)
+                    : FootprintPolygonDistance(pose, hx, hy, s.polygon);
     best = std::min(best, d);
     if (best == 0.0) {
       return 0.0;
@@ -188,10 +200,11 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
         continue;
       }
       const ReferenceObstacle& s = shapes_[i];
-      best = std::min(best, s.is_circle ? FootprintCircleDistance(poses[k], hx, hy,
-                                                                  s.center, s.radius)
-                                        : FootprintPolygonDistance(poses[k], hx, hy,
-                                                                   s.polygon));
+      best = std::min(
+          best,
+          s.is_circle
+              ? FootprintCircleDistance(poses[k], hx, hy, s.center, s.radius)
+              : FootprintPolygonDistance(poses[k], hx, hy, s.polygon));
       if (best == 0.0) {
         break;
       }

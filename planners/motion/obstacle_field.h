@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "planners/motion/footprint_distance.h"
 #include "planners/api/observation.h"
+#include "planners/motion/footprint_distance.h"
 
 namespace povbench::motion {
 
@@ -38,9 +38,8 @@ class PointObstacleField : public ObstacleField {
 
   double Clearance(const FootprintPose& pose, double hx, double hy,
                    double cap) const override;
-  int Clearances(const std::vector<FootprintPose>& poses, double hx,
-                 double hy, double cap,
-                 std::vector<double>* out) const override;
+  int Clearances(const std::vector<FootprintPose>& poses, double hx, double hy,
+                 double cap, std::vector<double>* out) const override;
   bool empty() const override { return points_.empty(); }
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
 
@@ -61,9 +60,8 @@ class ShapeObstacleField : public ObstacleField {
 
   double Clearance(const FootprintPose& pose, double hx, double hy,
                    double cap) const override;
-  int Clearances(const std::vector<FootprintPose>& poses, double hx,
-                 double hy, double cap,
-                 std::vector<double>* out) const override;
+  int Clearances(const std::vector<FootprintPose>& poses, double hx, double hy,
+                 double cap, std::vector<double>* out) const override;
   bool empty() const override { return shapes_.empty(); }
 
  private:

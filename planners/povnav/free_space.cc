@@ -9,7 +9,8 @@ std::vector<int> FootprintHalfWidths(const CameraModel& camera, double width_m,
                                      double margin_m) {
   std::vector<int> out(camera.height());
   for (int v = 0; v < camera.height(); ++v) {
-    const double width = camera.GroundWidthPixelsAtRow(v, width_m + 2.0 * margin_m);
+    const double width =
+        camera.GroundWidthPixelsAtRow(v, width_m + 2.0 * margin_m);
     out[v] = static_cast<int>(std::ceil(0.5 * width));
   }
   return out;
@@ -76,9 +77,9 @@ void FreeSpace::Compute(const std::vector<int>& psi, int height,
     if (v < height - 1) {
       for (int u : leaving_[v + 1]) {
         // Split the run that holds u.
-        auto it = std::upper_bound(
-            runs_.begin(), runs_.end(), u,
-            [](int x, const Interval& i) { return x < i.lo; });
+        auto it =
+            std::upper_bound(runs_.begin(), runs_.end(), u,
+                             [](int x, const Interval& i) { return x < i.lo; });
         --it;
         const Interval run = *it;
         it = runs_.erase(it);
@@ -130,7 +131,8 @@ void FreeSpace::Compute(const std::vector<int>& psi, int height,
     const size_t below_end = reach_offset_[entry];
     size_t j = free_begin;
     for (size_t b = below_begin; b < below_end; ++b) {
-      const Interval grown{reach_[b].lo - max_shift_, reach_[b].hi + max_shift_};
+      const Interval grown{reach_[b].lo - max_shift_,
+                           reach_[b].hi + max_shift_};
       while (j < free_end && free_[j].hi < grown.lo) {
         ++j;
       }

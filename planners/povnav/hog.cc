@@ -16,11 +16,11 @@ double HogCost(const Eigen::Vector2d& p, double f1, const Eigen::Vector2d& pog,
   return cost;
 }
 
-std::optional<size_t> SelectHog(const std::vector<HorizonPixel>& pixels,
-                                const std::vector<size_t>& candidates,
-                                const Eigen::Vector2d& pog, double diagonal,
-                                const HogWeights& weights,
-                                const std::optional<Eigen::Vector2d>& previous) {
+std::optional<size_t> SelectHog(
+    const std::vector<HorizonPixel>& pixels,
+    const std::vector<size_t>& candidates, const Eigen::Vector2d& pog,
+    double diagonal, const HogWeights& weights,
+    const std::optional<Eigen::Vector2d>& previous) {
   std::optional<size_t> best;
   double best_cost = std::numeric_limits<double>::infinity();
   for (size_t i : candidates) {

@@ -11,7 +11,9 @@ double Deviation(const Eigen::Vector2d& p, double goal_angle) {
   return std::abs(d);
 }
 
-double Distance(const Eigen::Vector2d& p) { return p.norm(); }
+double Distance(const Eigen::Vector2d& p) {
+  return p.norm();
+}
 
 std::vector<HorizonPixel> HorizonPixels(const std::vector<int>& psi,
                                         const PlanningFrame& frame,

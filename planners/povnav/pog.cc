@@ -11,10 +11,10 @@ Pog PeripheralOpticGoal(double theta, const PlanningFrame& frame) {
   constexpr double kHalfPi = 0.5 * std::numbers::pi;
   theta = std::clamp(theta, -std::numbers::pi, std::numbers::pi);
   // Border distances from p^s in the planning frame.
-  const double top = frame.v_s;                   // p_x at v = 0.
-  const double left = frame.u_s;                  // p_y at u = 0.
-  const double right = frame.width - frame.u_s;   // -p_y at u = W.
-  const double bottom = frame.v_s - frame.height; // p_x at v = H (0).
+  const double top = frame.v_s;                    // p_x at v = 0.
+  const double left = frame.u_s;                   // p_y at u = 0.
+  const double right = frame.width - frame.u_s;    // -p_y at u = W.
+  const double bottom = frame.v_s - frame.height;  // p_x at v = H (0).
   Pog pog;
   if (std::abs(theta) <= kHalfPi) {
     const double c = std::cos(theta);  // >= 0 here.

@@ -4,8 +4,8 @@
 #include <optional>
 #include <vector>
 
-#include "planners/motion/point_memory.h"
 #include "planners/api/planner.h"
+#include "planners/motion/point_memory.h"
 #include "planners/povnav/free_space.h"
 #include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"

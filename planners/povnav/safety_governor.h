@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "planners/motion/obstacle_field.h"
 #include "planners/api/observation.h"
+#include "planners/motion/obstacle_field.h"
 #include "world/sensors/camera_model.h"
 
 namespace povbench::povnav {

@@ -19,8 +19,10 @@ Action VisualServo::Step(double lambda, double phi, double dt,
   has_previous_ = true;
 
   const double span = std::max(g.lambda0 - g.lambda_stop, 1e-9);
-  const double proximity = std::clamp((lambda - g.lambda_stop) / span, 0.0, 1.0);
-  const double alignment = std::clamp(1.0 - std::abs(phi) / g.phi_stop, 0.0, 1.0);
+  const double proximity =
+      std::clamp((lambda - g.lambda_stop) / span, 0.0, 1.0);
+  const double alignment =
+      std::clamp(1.0 - std::abs(phi) / g.phi_stop, 0.0, 1.0);
   Action a;
   a.v = g.v_max * proximity * alignment;
   const double jacobian = std::max(phi_per_yaw, 1e-3);

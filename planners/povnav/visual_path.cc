@@ -30,13 +30,15 @@ std::optional<VisualPath> PlanVisualPath(const FreeSpace& free,
     const double target = ideal(v);
     int best = -1;
     double best_gap = std::numeric_limits<double>::infinity();
-    for (const Interval* it = free.ReachBegin(v); it != free.ReachEnd(v); ++it) {
+    for (const Interval* it = free.ReachBegin(v); it != free.ReachEnd(v);
+         ++it) {
       const int lo = std::max(it->lo, u - s);
       const int hi = std::min(it->hi, u + s);
       if (lo > hi) {
         continue;
       }
-      const int pick = std::clamp(static_cast<int>(std::lround(target)), lo, hi);
+      const int pick =
+          std::clamp(static_cast<int>(std::lround(target)), lo, hi);
       const double gap = std::abs(pick - target);
       if (gap < best_gap) {
         best_gap = gap;

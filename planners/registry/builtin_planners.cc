@@ -13,8 +13,8 @@ namespace {
 template <typename T>
 PlannerInfo Builtin(std::string type, std::string description) {
   return {std::move(type), std::move(description), T::Params(),
-          [](const ParamValues& values, const PlannerContext& context)
-              -> std::unique_ptr<Planner> {
+          [](const ParamValues& values,
+             const PlannerContext& context) -> std::unique_ptr<Planner> {
             return std::make_unique<T>(values, context);
           },
           "built-in"};

@@ -1,12 +1,11 @@
 #include "planners/registry/plugin_loader.h"
 
-#include <dlfcn.h>
-
 #include <cmath>
 #include <memory>
 
 #include "common/input_error.h"
 #include "planners/api/plugin_abi.h"
+#include <dlfcn.h>
 
 namespace povbench {
 
@@ -102,12 +101,13 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = dlerror();
-    throw InputError(path, "", std::string("cannot load plugin: ") +
-                                   (why ? why : "unknown error"));
+    throw InputError(
+        path, "",
+        std::string("cannot load plugin: ") + (why ? why : "unknown error"));
   }
   Library library(handle, [](void* h) { dlclose(h); });
-  const auto version =
-      Symbol<PovbenchAbiVersionFn>(handle, "povbench_plugin_abi_version", path)();
+  const auto version = Symbol<PovbenchAbiVersionFn>(
+      handle, "povbench_plugin_abi_version", path)();
   if (version != POVBENCH_PLUGIN_ABI_VERSION) {
     throw InputError(path, "povbench_plugin_abi_version",
                      "plugin ABI version " + std::to_string(version) +
@@ -116,8 +116,8 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
                          "; rebuild the plugin against planners/plugin_abi.h");
   }
   size_t count = 0;
-  const PovbenchPlannerInfo* infos =
-      Symbol<PovbenchPlannersFn>(handle, "povbench_plugin_planners", path)(&count);
+  const PovbenchPlannerInfo* infos = Symbol<PovbenchPlannersFn>(
+      handle, "povbench_plugin_planners", path)(&count);
   std::vector<PlannerInfo> out;
   for (size_t i = 0; i < count; ++i) {
     const PovbenchPlannerInfo* c = &infos[i];
@@ -138,9 +138,10 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
                                               p.doc ? p.doc : ""));
     }
     const std::vector<ParamSpec> specs = info.params;
-    info.create = [library, c, specs](const ParamValues& values,
-                                      const PlannerContext& context)
-        -> std::unique_ptr<Planner> {
+    info.create =
+        [library, c, specs](
+            const ParamValues& values,
+            const PlannerContext& context) -> std::unique_ptr<Planner> {
       std::vector<double> numbers;
       for (const ParamSpec& s : specs) {
         numbers.push_back(values.Number(s.name));

@@ -27,8 +27,8 @@ void PlannerRegistry::Add(PlannerInfo info) {
 void PlannerRegistry::LoadPlugin(const std::string& path) {
   for (PlannerInfo& info : LoadPluginPlanners(path)) {
     if (Find(info.type) != nullptr) {
-      throw InputError(path, "", "planner type \"" + info.type +
-                                     "\" is already registered");
+      throw InputError(
+          path, "", "planner type \"" + info.type + "\" is already registered");
     }
     planners_.push_back(std::move(info));
   }

@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
-#include "report/report.h"
 #include "engine/journal.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
+#include "report/report.h"
 #include "test/test_support.h"
 #include <signal.h>
 #include <sys/wait.h>

@@ -18,9 +18,8 @@ BenchScene LoadBenchScene(const std::string& env, int poses) {
   for (const EpisodePair& pair : MakePairs(scene.scenario, planner)) {
     const Eigen::Vector2d to_goal = pair.goal - pair.start.head<2>();
     scene.worlds.push_back(std::make_unique<World>(
-        scene.scenario,
-        Pose2{pair.start.x(), pair.start.y(),
-              std::atan2(to_goal.y(), to_goal.x())}));
+        scene.scenario, Pose2{pair.start.x(), pair.start.y(),
+                              std::atan2(to_goal.y(), to_goal.x())}));
     scene.goals.push_back(pair.goal);
   }
   return scene;

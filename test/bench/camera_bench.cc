@@ -10,7 +10,8 @@
 namespace povbench {
 namespace {
 
-void RenderFrames(benchmark::State& state, const std::vector<std::string>& envs) {
+void RenderFrames(benchmark::State& state,
+                  const std::vector<std::string>& envs) {
   std::vector<BenchScene> scenes;
   for (const std::string& env : envs) {
     scenes.push_back(LoadBenchScene(env));

@@ -30,7 +30,8 @@ void DwaFullAct(benchmark::State& state) {
         r.is_circle = s.is_circle;
         r.center = pose.Inverse(s.center);
         r.radius = s.radius;
-        for (const auto& p : s.polygon) r.polygon.push_back(pose.Inverse(p));
+        for (const auto& p : s.polygon)
+          r.polygon.push_back(pose.Inverse(p));
         c.obstacles.push_back(std::move(r));
       }
       c.observation.goal_body = pose.Inverse(scene.goals[i]);
@@ -38,12 +39,14 @@ void DwaFullAct(benchmark::State& state) {
       cases.push_back(std::move(c));
     }
   }
-  for (Case& c : cases) c.observation.reference_obstacles = &c.obstacles;
+  for (Case& c : cases)
+    c.observation.reference_obstacles = &c.obstacles;
   const PlannerContext context{CameraModel{CameraSpec{}}, RobotLimits{}, 0.1};
   auto planner = info.create(values, context);
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(planner->Act(cases[i++ % cases.size()].observation, nullptr));
+    benchmark::DoNotOptimize(
+        planner->Act(cases[i++ % cases.size()].observation, nullptr));
   }
 }
 

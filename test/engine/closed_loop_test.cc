@@ -24,8 +24,10 @@ Scenario WallOfTrees() {
   nlohmann::json j = testing::EmptyArena(30.0, 30.0);
   j["obstacles"] = nlohmann::json::array();
   for (double y = 12.0; y <= 17.61; y += 0.8) {
-    j["obstacles"].push_back({{"shape", "circle"}, {"center", {15.0, y}},
-                              {"radius", 0.25}, {"height", 5.0},
+    j["obstacles"].push_back({{"shape", "circle"},
+                              {"center", {15.0, y}},
+                              {"radius", 0.25},
+                              {"height", 5.0},
                               {"class", "tree"}});
   }
   return testing::ScenarioFromJson(j.dump());
@@ -37,7 +39,8 @@ TEST_P(EightDirections, ReachesGoalsAllAround) {
   const Scenario arena = OpenArena();
   for (int k = 0; k < 8; ++k) {
     const double a = k * std::numbers::pi / 4;  // 180 deg is straight behind.
-    const Vector2d goal = Vector2d(15, 15) + 8.0 * Vector2d(std::cos(a), std::sin(a));
+    const Vector2d goal =
+        Vector2d(15, 15) + 8.0 * Vector2d(std::cos(a), std::sin(a));
     const EpisodeResult r =
         testing::RunTestEpisode(arena, {15, 15, 0}, goal, GetParam());
     EXPECT_EQ(OutcomeName(r.outcome), std::string("success"))

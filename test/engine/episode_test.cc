@@ -1,10 +1,11 @@
 // Episodes and their metrics on hand-made cases.
+#include "engine/episode.h"
+
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
-#include "engine/episode.h"
 #include "test/test_support.h"
 
 namespace povbench {
@@ -23,8 +24,11 @@ class Straight : public Planner {
 
 Scenario TreeBesideTheLine() {
   nlohmann::json j = testing::EmptyArena(20.0, 10.0);
-  j["obstacles"] = {{{"shape", "circle"}, {"center", {7.0, 6.0}}, {"radius", 0.3},
-                     {"height", 3}, {"class", "tree"}}};
+  j["obstacles"] = {{{"shape", "circle"},
+                     {"center", {7.0, 6.0}},
+                     {"radius", 0.3},
+                     {"height", 3},
+                     {"class", "tree"}}};
   return testing::ScenarioFromJson(j.dump());
 }
 
@@ -71,8 +75,11 @@ TEST(Episode, SplShrinksWithALongerPath) {
 
 TEST(Episode, CollisionAndTimeout) {
   nlohmann::json j = testing::EmptyArena(20.0, 10.0);
-  j["obstacles"] = {{{"shape", "circle"}, {"center", {7.0, 5.0}}, {"radius", 0.3},
-                     {"height", 3}, {"class", "tree"}}};
+  j["obstacles"] = {{{"shape", "circle"},
+                     {"center", {7.0, 5.0}},
+                     {"radius", 0.3},
+                     {"height", 3},
+                     {"class", "tree"}}};
   const Scenario s = testing::ScenarioFromJson(j.dump());
   Straight fast(1.0);
   const EpisodeResult hit = Drive(s, 4.0, fast);

@@ -20,16 +20,24 @@ cv::Vec3b ClassBgr(const char* name) {
 
 TEST(Render, MapHasTheSizeAndTheColoursAtKnownPlaces) {
   nlohmann::json j = testing::EmptyArena(20.0, 10.0);
-  j["obstacles"] = {{{"shape", "circle"}, {"center", {12.0, 4.0}}, {"radius", 0.6},
-                     {"height", 3}, {"class", "tree"}},
-                    {{"shape", "box"}, {"center", {6.0, 7.0}}, {"size", {1.0, 1.0}},
-                     {"height", 0.5}, {"class", "rock"}}};
+  j["obstacles"] = {{{"shape", "circle"},
+                     {"center", {12.0, 4.0}},
+                     {"radius", 0.6},
+                     {"height", 3},
+                     {"class", "tree"}},
+                    {{"shape", "box"},
+                     {"center", {6.0, 7.0}},
+                     {"size", {1.0, 1.0}},
+                     {"height", 0.5},
+                     {"class", "rock"}}};
   const Scenario s = testing::ScenarioFromJson(j.dump());
   MapStyle style;
   style.pixels_per_metre = 20;
   style.margin = 30;
-  MapTrack track{"p", {{2, 2, 0}, {8, 2, 0}, {9, 3, 0.8}}, TrackColour(0), false};
-  const cv::Mat map = RenderMap(s, {2.0, 2.0, 0.0}, {18.0, 8.0}, {track}, style);
+  MapTrack track{
+      "p", {{2, 2, 0}, {8, 2, 0}, {9, 3, 0.8}}, TrackColour(0), false};
+  const cv::Mat map =
+      RenderMap(s, {2.0, 2.0, 0.0}, {18.0, 8.0}, {track}, style);
   ASSERT_FALSE(map.empty());
   EXPECT_EQ(map.cols, 20 * 20 + 2 * 30);
   EXPECT_EQ(map.rows, 10 * 20 + 2 * 30);
@@ -53,15 +61,18 @@ TEST(Render, PlanningImageSitsBesideTheLabelView) {
   o.mask = cv::Mat(480, 640, CV_8U, cv::Scalar(255));
   cv::Mat labels(480, 640, CV_8U, cv::Scalar(*FindClassId("grass")));
   PlannerTrace trace;
-  trace.points.push_back({"hog", TraceFrame::kImage, {100.5, 200.5}, {0, 90, 255}, 6});
+  trace.points.push_back(
+      {"hog", TraceFrame::kImage, {100.5, 200.5}, {0, 90, 255}, 6});
   // A body-frame point 3 m ahead projects through the calibration.
-  trace.points.push_back({"ahead", TraceFrame::kBody, {3.0, 0.0}, {255, 0, 0}, 4});
+  trace.points.push_back(
+      {"ahead", TraceFrame::kBody, {3.0, 0.0}, {255, 0, 0}, 4});
   const cv::Mat image = RenderPlanningImage(labels, o, trace);
   EXPECT_EQ(image.cols, 1280);
   EXPECT_EQ(image.rows, 480);
   EXPECT_EQ(image.at<cv::Vec3b>(200, 640 + 100), cv::Vec3b(255, 90, 0));
   const auto ahead = camera.ProjectGround({3.0, 0.0});
-  EXPECT_EQ(image.at<cv::Vec3b>(static_cast<int>(ahead->y()), 640 + static_cast<int>(ahead->x())),
+  EXPECT_EQ(image.at<cv::Vec3b>(static_cast<int>(ahead->y()),
+                                640 + static_cast<int>(ahead->x())),
             cv::Vec3b(0, 0, 255));
   EXPECT_EQ(image.at<cv::Vec3b>(300, 300), ClassBgr("grass"));
 }

@@ -1,9 +1,9 @@
 // Statistics against published worked examples.
+#include "report/stats.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
-
-#include "report/stats.h"
 
 namespace povbench {
 namespace {
@@ -15,8 +15,9 @@ TEST(Wilson, NewcombeWorkedExamples) {
     int k, n;
     double lo, hi;
   };
-  for (const Case& c : {Case{81, 263, 0.2553, 0.3662}, Case{15, 148, 0.0624, 0.1605},
-                        Case{0, 20, 0.0, 0.1611}, Case{1, 29, 0.0061, 0.1718}}) {
+  for (const Case& c :
+       {Case{81, 263, 0.2553, 0.3662}, Case{15, 148, 0.0624, 0.1605},
+        Case{0, 20, 0.0, 0.1611}, Case{1, 29, 0.0061, 0.1718}}) {
     const auto [lo, hi] = WilsonInterval(c.k, c.n);
     EXPECT_NEAR(lo, c.lo, 5e-5) << c.k << "/" << c.n;
     EXPECT_NEAR(hi, c.hi, 5e-5) << c.k << "/" << c.n;

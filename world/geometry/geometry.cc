@@ -124,7 +124,8 @@ bool PointInPolygon(const Vector2d& p, const Polygon& polygon) {
     const Vector2d& a = polygon[i];
     const Vector2d& b = polygon[j];
     if ((a.y() > p.y()) != (b.y() > p.y())) {
-      const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      const double x =
+          a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
       if (p.x() < x) {
         inside = !inside;
       }
@@ -175,8 +176,8 @@ double SegmentPolygonDistance(const Vector2d& a, const Vector2d& b,
   double best = INFINITY;
   const size_t n = polygon.size();
   for (size_t i = 0; i < n; ++i) {
-    best = std::min(best, SegmentSegmentDistance(a, b, polygon[i],
-                                                 polygon[(i + 1) % n]));
+    best = std::min(
+        best, SegmentSegmentDistance(a, b, polygon[i], polygon[(i + 1) % n]));
     if (best == 0.0) {
       break;
     }

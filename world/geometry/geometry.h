@@ -33,8 +33,7 @@ double SegmentSegmentDistance(const Eigen::Vector2d& a,
 double PointPolygonDistance(const Eigen::Vector2d& p, const Polygon& polygon);
 // Distance from a segment to a filled polygon: 0 when they intersect.
 double SegmentPolygonDistance(const Eigen::Vector2d& a,
-                              const Eigen::Vector2d& b,
-                              const Polygon& polygon);
+                              const Eigen::Vector2d& b, const Polygon& polygon);
 
 // The corners of a box of `size` centred at `center` and rotated by `yaw`,
 // counter-clockwise.

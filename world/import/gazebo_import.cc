@@ -65,9 +65,13 @@ std::string FormatNumber(double x) {
 }
 
 std::string_view Trim(std::string_view s) {
-  const auto space = [](char c) { return std::strchr(" \t\r\n", c) != nullptr; };
-  while (!s.empty() && space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && space(s.back())) s.remove_suffix(1);
+  const auto space = [](char c) {
+    return std::strchr(" \t\r\n", c) != nullptr;
+  };
+  while (!s.empty() && space(s.front()))
+    s.remove_prefix(1);
+  while (!s.empty() && space(s.back()))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -85,8 +89,7 @@ struct ImportedObstacle {
 // offsets into line numbers for messages.
 class SdfReader {
  public:
-  SdfReader(const std::string& text, const std::string& file)
-      : file_(file) {
+  SdfReader(const std::string& text, const std::string& file) : file_(file) {
     line_starts_.push_back(0);
     for (size_t i = 0; i < text.size(); ++i) {
       if (text[i] == '\n') {
@@ -146,13 +149,15 @@ class SdfReader {
         Fail(node, "\"" + std::string(token) + "\" is not a finite number");
       }
       out.push_back(x);
-      rest = end == std::string_view::npos ? std::string_view() : rest.substr(end);
+      rest =
+          end == std::string_view::npos ? std::string_view() : rest.substr(end);
     }
     return out;
   }
 
   // A child element's numbers (SDF's default when the element is absent).
-  std::vector<double> ChildNumbers(const pugi::xml_node& parent, const char* name,
+  std::vector<double> ChildNumbers(const pugi::xml_node& parent,
+                                   const char* name,
                                    std::vector<double> fallback) const {
     const pugi::xml_node child = parent.child(name);
     if (!child) {
@@ -175,9 +180,12 @@ class SdfReader {
   // SDF booleans: true/false or 1/0.
   bool Bool(const pugi::xml_node& node) const {
     const std::string_view value = Trim(node.text().get());
-    if (value == "true" || value == "1") return true;
-    if (value == "false" || value == "0") return false;
-    Fail(node, "expected true, false, 1 or 0, found \"" + std::string(value) + "\"");
+    if (value == "true" || value == "1")
+      return true;
+    if (value == "false" || value == "0")
+      return false;
+    Fail(node,
+         "expected true, false, 1 or 0, found \"" + std::string(value) + "\"");
   }
 
   // The element's <pose> relative to its parent frame (identity without
@@ -205,8 +213,9 @@ class SdfReader {
         Fail(pose, "expected 6 numbers (x y z roll pitch yaw), found " +
                        std::to_string(v.size()));
       }
-      const double unit =
-          pose.attribute("degrees").as_bool(false) ? std::numbers::pi / 180.0 : 1.0;
+      const double unit = pose.attribute("degrees").as_bool(false)
+                              ? std::numbers::pi / 180.0
+                              : 1.0;
       // SDF's Euler angles: roll about x, then pitch about y, then yaw about
       // z, all about fixed axes.
       t.linear() = (Eigen::AngleAxisd(v[5] * unit, Vector3d::UnitZ()) *
@@ -383,8 +392,9 @@ GazeboImport ImportGazeboWorldText(const std::string& text,
   const auto worlds = sdf.children("world");
   const auto world_count = std::distance(worlds.begin(), worlds.end());
   if (world_count != 1) {
-    throw InputError(file, reader.Place(sdf), "expected one <world>, found " +
-                                                  std::to_string(world_count));
+    throw InputError(
+        file, reader.Place(sdf),
+        "expected one <world>, found " + std::to_string(world_count));
   }
   reader.ReadWorld(sdf.child("world"));
   const std::vector<ImportedObstacle>& obstacles = reader.obstacles();
@@ -517,7 +527,8 @@ class NpyHeaderParser {
   NpyHeaderParser(std::string_view text, const std::string& file)
       : text_(text), file_(file) {}
 
-  void Parse(std::string* descr, bool* fortran_order, std::vector<size_t>* shape) {
+  void Parse(std::string* descr, bool* fortran_order,
+             std::vector<size_t>* shape) {
     bool have_descr = false, have_order = false, have_shape = false;
     Expect('{');
     while (!Peek('}')) {
@@ -547,11 +558,13 @@ class NpyHeaderParser {
 
  private:
   [[noreturn]] void Fail(const std::string& problem) const {
-    throw InputError(file_, "header", problem + " in " + std::string(Trim(text_)));
+    throw InputError(file_, "header",
+                     problem + " in " + std::string(Trim(text_)));
   }
 
   void SkipSpace() {
-    while (at_ < text_.size() && std::strchr(" \t\r\n", text_[at_]) != nullptr) {
+    while (at_ < text_.size() &&
+           std::strchr(" \t\r\n", text_[at_]) != nullptr) {
       ++at_;
     }
   }
@@ -600,8 +613,8 @@ class NpyHeaderParser {
     Expect('(');
     while (!Peek(')')) {
       size_t v = 0;
-      const auto [ptr, ec] = std::from_chars(text_.data() + at_,
-                                             text_.data() + text_.size(), v);
+      const auto [ptr, ec] =
+          std::from_chars(text_.data() + at_, text_.data() + text_.size(), v);
       if (ec != std::errc()) {
         Fail("expected a dimension");
       }
@@ -623,7 +636,8 @@ class NpyHeaderParser {
 uint64_t LittleEndian(std::string_view bytes, size_t at, size_t width) {
   uint64_t v = 0;
   for (size_t k = 0; k < width; ++k) {
-    v |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[at + k])) << (8 * k);
+    v |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[at + k]))
+         << (8 * k);
   }
   return v;
 }
@@ -670,8 +684,9 @@ NpyArray ParseNpy(std::string_view bytes, const std::string& file) {
   if (!known_width || (descr[1] != 'i' && descr[1] != 'u') ||
       !(descr[0] == '<' || (descr[0] == '|' && width == 1))) {
     throw InputError(file, "header",
-                     "descr '" + descr + "' is not supported (little-endian "
-                     "integers: <i1 to <i8, <u1 to <u8)");
+                     "descr '" + descr +
+                         "' is not supported (little-endian "
+                         "integers: <i1 to <i8, <u1 to <u8)");
   }
   const bool is_signed = descr[1] == 'i';
   size_t count = 1;
@@ -720,14 +735,16 @@ double BarnReferenceLength(const NpyArray& path, const std::string& file) {
     for (size_t d : path.shape) {
       shape += (shape.empty() ? "" : ", ") + std::to_string(d);
     }
-    throw InputError(file, "shape",
-                     "a BARN path is an N x 2 array of cells (N >= 1), found (" +
-                         shape + ")");
+    throw InputError(
+        file, "shape",
+        "a BARN path is an N x 2 array of cells (N >= 1), found (" + shape +
+            ")");
   }
   Vector2d previous(kBarnStartX, kBarnStartY);
   double length = 0.0;
   for (size_t i = 0; i < path.shape[0]; ++i) {
-    const Vector2d p = BarnCellToGazebo(path.values[2 * i], path.values[2 * i + 1]);
+    const Vector2d p =
+        BarnCellToGazebo(path.values[2 * i], path.values[2 * i + 1]);
     length += (p - previous).norm();
     previous = p;
   }

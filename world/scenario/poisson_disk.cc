@@ -82,8 +82,10 @@ double DrawBound(const GeneratedClass& c, Rng& rng, double* side_a,
   if (c.shape == ShapeKind::kCircle) {
     return rng.Uniform(c.radius.x(), std::nextafter(c.radius.y(), INFINITY));
   }
-  *side_a = rng.Uniform(c.box_side.x(), std::nextafter(c.box_side.y(), INFINITY));
-  *side_b = rng.Uniform(c.box_side.x(), std::nextafter(c.box_side.y(), INFINITY));
+  *side_a =
+      rng.Uniform(c.box_side.x(), std::nextafter(c.box_side.y(), INFINITY));
+  *side_b =
+      rng.Uniform(c.box_side.x(), std::nextafter(c.box_side.y(), INFINITY));
   return 0.5 * std::hypot(*side_a, *side_b);
 }
 
@@ -96,9 +98,10 @@ std::vector<Obstacle> GeneratePoissonDisk(
 
   double max_bound = 0.0;
   for (const GeneratedClass& c : spec.classes) {
-    max_bound = std::max(max_bound, c.shape == ShapeKind::kCircle
-                                        ? c.radius.y()
-                                        : 0.5 * std::sqrt(2.0) * c.box_side.y());
+    max_bound =
+        std::max(max_bound, c.shape == ShapeKind::kCircle
+                                ? c.radius.y()
+                                : 0.5 * std::sqrt(2.0) * c.box_side.y());
   }
   std::vector<Candidate> placed;
   CenterGrid grid(spec.region_min, spec.region_max,
@@ -161,8 +164,8 @@ std::vector<Obstacle> GeneratePoissonDisk(
 
   while (!active.empty() &&
          placed.size() < static_cast<size_t>(spec.max_count)) {
-    const size_t slot = static_cast<size_t>(
-        rng.UniformInt(static_cast<int>(active.size())));
+    const size_t slot =
+        static_cast<size_t>(rng.UniformInt(static_cast<int>(active.size())));
     const Candidate parent = placed[active[slot]];
     bool found = false;
     for (int k = 0; k < spec.attempts; ++k) {
@@ -206,7 +209,8 @@ std::vector<Obstacle> GeneratePoissonDisk(
     o.shape = c.shape;
     o.center = placed[i].center;
     o.class_id = c.class_id;
-    o.height = rng.Uniform(c.height.x(), std::nextafter(c.height.y(), INFINITY));
+    o.height =
+        rng.Uniform(c.height.x(), std::nextafter(c.height.y(), INFINITY));
     if (c.shape == ShapeKind::kCircle) {
       o.radius = placed[i].bound;
     } else {

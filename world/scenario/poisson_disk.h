@@ -33,14 +33,14 @@ struct PoissonDiskSpec {
   Eigen::Vector2d region_max{30.0, 30.0};
   double min_gap = 2.0;
   std::vector<GeneratedClass> classes;
-  int attempts = 30;        // Bridson's k.
-  int fill_darts = 4000;    // Random darts after the front stops.
-  int max_count = 20000;    // Safety bound.
+  int attempts = 30;      // Bridson's k.
+  int fill_darts = 4000;  // Random darts after the front stops.
+  int max_count = 20000;  // Safety bound.
 };
 
 // Obstacles placed inside the region, every one at least min_gap from the
 // others and from `existing`. Deterministic in the spec.
-std::vector<Obstacle> GeneratePoissonDisk(const PoissonDiskSpec& spec,
-                                          const std::vector<Obstacle>& existing);
+std::vector<Obstacle> GeneratePoissonDisk(
+    const PoissonDiskSpec& spec, const std::vector<Obstacle>& existing);
 
 }  // namespace povbench

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_node.h"
-#include "world/sensors/camera_model.h"
 #include "world/geometry/geometry.h"
 #include "world/scenario/semantic_classes.h"
+#include "world/sensors/camera_model.h"
 
 namespace povbench {
 

@@ -22,7 +22,9 @@ constexpr SemanticClass kClasses[] = {
 
 }  // namespace
 
-std::span<const SemanticClass> SemanticClasses() { return kClasses; }
+std::span<const SemanticClass> SemanticClasses() {
+  return kClasses;
+}
 
 std::optional<uint8_t> FindClassId(std::string_view name) {
   for (const SemanticClass& c : kClasses) {

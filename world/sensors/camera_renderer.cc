@@ -27,7 +27,8 @@ CameraRenderer::CameraRenderer(const CameraModel& camera, int fan_rays)
     row_down_[v] = static_cast<float>(ray.z());
   }
   for (int u = 0; u < w; ++u) {
-    column_offset_[u] = static_cast<float>(-camera_.RayInBody(u + 0.5, camera_.cy()).y());
+    column_offset_[u] =
+        static_cast<float>(-camera_.RayInBody(u + 0.5, camera_.cy()).y());
   }
   const size_t n = static_cast<size_t>(w) * h;
   std::vector<double> azimuth(n);
@@ -61,9 +62,9 @@ CameraRenderer::CameraRenderer(const CameraModel& camera, int fan_rays)
   }
   pixel_ray_.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const int k = std::clamp(
-        static_cast<int>(std::lround((azimuth[i] - azimuth_min_) / azimuth_step_)),
-        0, fan_rays_ - 1);
+    const int k = std::clamp(static_cast<int>(std::lround(
+                                 (azimuth[i] - azimuth_min_) / azimuth_step_)),
+                             0, fan_rays_ - 1);
     pixel_ray_[i] = static_cast<uint16_t>(k);
     ray_max_slope_[k] = std::max(ray_max_slope_[k], slope[i]);
   }
@@ -110,8 +111,8 @@ class FanRayCallback : public b2RayCastCallback {
     if (fixture->RayCast(&out, back, 0)) {
       exit = 1.0f - out.fraction;
     }
-    hits_->push_back({fraction * range_, std::max(exit, fraction) * range_,
-                      fixture});
+    hits_->push_back(
+        {fraction * range_, std::max(exit, fraction) * range_, fixture});
     const float enter = fraction * range_;
     if (camera_height_ + max_slope_ * enter <= tag.height) {
       clip_ = std::min(clip_, fraction);
@@ -136,8 +137,8 @@ void CameraRenderer::CastFan(const World& world) {
   const Pose2 pose = world.robot_pose();
   const Vector2d origin = pose.Apply(Vector2d(camera_.mount_forward(), 0.0));
   const Scenario& s = world.scenario();
-  const float range = static_cast<float>(
-      s.arena_size.norm() + 2.0 * s.wall_thickness + 1.0);
+  const float range =
+      static_cast<float>(s.arena_size.norm() + 2.0 * s.wall_thickness + 1.0);
   const b2Vec2 from(static_cast<float>(origin.x()),
                     static_cast<float>(origin.y()));
   std::vector<FanRayCallback::Hit> hits;
@@ -173,8 +174,8 @@ void CameraRenderer::CastFan(const World& world) {
         merged.back().exit = std::max(merged.back().exit, hit.exit);
         continue;
       }
-      merged.push_back({hit.enter, hit.exit, static_cast<float>(tag.height),
-                        tag.class_id});
+      merged.push_back(
+          {hit.enter, hit.exit, static_cast<float>(tag.height), tag.class_id});
     }
     // As slope windows: a ray of slope s is at height h + s d at distance d.
     for (const Span& m : merged) {
@@ -242,7 +243,8 @@ void CameraRenderer::Render(const World& world, const TerrainMap& terrain,
         }
         label = in.class_id;
         // The side at `enter`, or down onto the top at (H - h) / slope.
-        const float range = slope <= in.side ? in.enter : (in.height - cam_h) / slope;
+        const float range =
+            slope <= in.side ? in.enter : (in.height - cam_h) / slope;
         d = range * inverse_horizontal[u];
         hit = true;
         break;
@@ -253,7 +255,8 @@ void CameraRenderer::Render(const World& world, const TerrainMap& terrain,
         } else {
           const double gx = cam_x + ground_t * forward;
           const double gy = -ground_t * column_offset_[u];
-          label = terrain.ClassAt({pose.x + c * gx - s * gy, pose.y + s * gx + c * gy});
+          label = terrain.ClassAt(
+              {pose.x + c * gx - s * gy, pose.y + s * gx + c * gy});
         }
         d = ground_t;
         hit = true;

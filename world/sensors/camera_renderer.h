@@ -5,8 +5,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "world/sensors/camera_model.h"
 #include "world/scenario/semantic_classes.h"
+#include "world/sensors/camera_model.h"
 #include "world/sim/terrain_map.h"
 #include "world/sim/world.h"
 

@@ -8,9 +8,14 @@ namespace povbench {
 
 Odometry::Odometry(const OdometrySpec& spec, const Pose2& start,
                    const Eigen::Vector2d& goal, Rng* rng)
-    : spec_(spec), rng_(rng), last_truth_(start), believed_(start), goal_(goal) {
+    : spec_(spec),
+      rng_(rng),
+      last_truth_(start),
+      believed_(start),
+      goal_(goal) {
   if (spec_.goal_offset_sigma > 0.0) {
-    goal_ += spec_.goal_offset_sigma * Eigen::Vector2d(rng_->Normal(), rng_->Normal());
+    goal_ += spec_.goal_offset_sigma *
+             Eigen::Vector2d(rng_->Normal(), rng_->Normal());
   }
 }
 

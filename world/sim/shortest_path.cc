@@ -19,7 +19,9 @@ namespace {
 constexpr double kEpsilon = 1e-7;
 constexpr double kArcStep = 0.01;  // m
 
-double AngleOf(const Vector2d& v) { return std::atan2(v.y(), v.x()); }
+double AngleOf(const Vector2d& v) {
+  return std::atan2(v.y(), v.x());
+}
 
 Vector2d OnCircle(const Vector2d& c, double r, double angle) {
   return c + r * Vector2d(std::cos(angle), std::sin(angle));
@@ -71,20 +73,27 @@ ShortestPathPlanner::ShortestPathPlanner(const Scenario& scenario,
     hi = hi.cwiseMax(o.Centroid() + Vector2d(b, b));
   }
   grid_origin_ = lo;
-  grid_nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / grid_cell_)));
-  grid_ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / grid_cell_)));
+  grid_nx_ =
+      std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / grid_cell_)));
+  grid_ny_ =
+      std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / grid_cell_)));
   grid_.resize(static_cast<size_t>(grid_nx_) * grid_ny_);
   for (size_t k = 0; k < obstacles_.size(); ++k) {
     const Obstacle& o = obstacles_[k];
     const double b = o.BoundingRadius() + radius_;
     const Vector2d c = o.Centroid();
-    const int x0 = std::clamp(static_cast<int>((c.x() - b - lo.x()) / grid_cell_), 0, grid_nx_ - 1);
-    const int x1 = std::clamp(static_cast<int>((c.x() + b - lo.x()) / grid_cell_), 0, grid_nx_ - 1);
-    const int y0 = std::clamp(static_cast<int>((c.y() - b - lo.y()) / grid_cell_), 0, grid_ny_ - 1);
-    const int y1 = std::clamp(static_cast<int>((c.y() + b - lo.y()) / grid_cell_), 0, grid_ny_ - 1);
+    const int x0 = std::clamp(
+        static_cast<int>((c.x() - b - lo.x()) / grid_cell_), 0, grid_nx_ - 1);
+    const int x1 = std::clamp(
+        static_cast<int>((c.x() + b - lo.x()) / grid_cell_), 0, grid_nx_ - 1);
+    const int y0 = std::clamp(
+        static_cast<int>((c.y() - b - lo.y()) / grid_cell_), 0, grid_ny_ - 1);
+    const int y1 = std::clamp(
+        static_cast<int>((c.y() + b - lo.y()) / grid_cell_), 0, grid_ny_ - 1);
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        grid_[static_cast<size_t>(y) * grid_nx_ + x].push_back(static_cast<int>(k));
+        grid_[static_cast<size_t>(y) * grid_nx_ + x].push_back(
+            static_cast<int>(k));
       }
     }
   }
@@ -124,11 +133,13 @@ std::vector<int> ShortestPathPlanner::ObstaclesAlong(const Vector2d& a,
       break;
     }
     if (t_x < t_y) {
-      if (t_x > 1.0) break;
+      if (t_x > 1.0)
+        break;
       t_x += t_dx;
       x += step_x;
     } else {
-      if (t_y > 1.0) break;
+      if (t_y > 1.0)
+        break;
       t_y += t_dy;
       y += step_y;
     }
@@ -151,10 +162,9 @@ bool ShortestPathPlanner::SegmentFree(const Vector2d& a,
   }
   for (int k : ObstaclesAlong(a, b)) {
     const Obstacle& o = obstacles_[k];
-    const double d =
-        o.shape == ShapeKind::kCircle
-            ? PointSegmentDistance(o.center, a, b) - o.radius
-            : SegmentPolygonDistance(a, b, o.outline);
+    const double d = o.shape == ShapeKind::kCircle
+                         ? PointSegmentDistance(o.center, a, b) - o.radius
+                         : SegmentPolygonDistance(a, b, o.outline);
     if (d < radius_ - kEpsilon) {
       return false;
     }
@@ -166,11 +176,13 @@ double ShortestPathPlanner::PointClearanceMargin(const Vector2d& p) const {
   // Distance to the nearest obstacle or wall minus the radius.
   double best = std::numeric_limits<double>::infinity();
   if (walls_) {
-    best = std::min({p.x(), p.y(), arena_size_.x() - p.x(),
-                     arena_size_.y() - p.y()});
+    best = std::min(
+        {p.x(), p.y(), arena_size_.x() - p.x(), arena_size_.y() - p.y()});
   }
-  const int x = static_cast<int>(std::floor((p.x() - grid_origin_.x()) / grid_cell_));
-  const int y = static_cast<int>(std::floor((p.y() - grid_origin_.y()) / grid_cell_));
+  const int x =
+      static_cast<int>(std::floor((p.x() - grid_origin_.x()) / grid_cell_));
+  const int y =
+      static_cast<int>(std::floor((p.y() - grid_origin_.y()) / grid_cell_));
   if (x >= 0 && y >= 0 && x < grid_nx_ && y < grid_ny_) {
     for (int k : grid_[static_cast<size_t>(y) * grid_nx_ + x]) {
       best = std::min(best, obstacles_[k].DistanceTo(p));
@@ -186,7 +198,8 @@ bool ShortestPathPlanner::IsFree(const Vector2d& p) const {
 bool ShortestPathPlanner::ArcFree(int circle, double from, double to) const {
   const Circle& c = circles_[circle];
   const double sweep = CcwSweep(from, to);
-  const int steps = std::max(1, static_cast<int>(std::ceil(sweep * c.radius / kArcStep)));
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(sweep * c.radius / kArcStep)));
   for (int i = 1; i < steps; ++i) {
     if (!IsFree(OnCircle(c.center, c.radius, from + sweep * i / steps))) {
       return false;
@@ -241,9 +254,8 @@ void ShortestPathPlanner::BuildGraph() {
   }
   for (int i = 0; i < n; ++i) {
     std::vector<int>& list = circle_nodes_[i];
-    std::sort(list.begin(), list.end(), [&](int x, int y) {
-      return nodes_[x].angle < nodes_[y].angle;
-    });
+    std::sort(list.begin(), list.end(),
+              [&](int x, int y) { return nodes_[x].angle < nodes_[y].angle; });
     const size_t m = list.size();
     if (m < 2) {
       continue;
@@ -288,8 +300,8 @@ std::optional<ShortestPathPlanner::SearchResult> ShortestPathPlanner::Search(
       }
       const double beta = std::acos(c.radius / dist);
       for (double sign : {1.0, -1.0}) {
-        const double angle =
-            std::atan2(std::sin(AngleOf(d) + sign * beta), std::cos(AngleOf(d) + sign * beta));
+        const double angle = std::atan2(std::sin(AngleOf(d) + sign * beta),
+                                        std::cos(AngleOf(d) + sign * beta));
         const Vector2d t = OnCircle(c.center, c.radius, angle);
         if (!IsFree(t) || !SegmentFree(p, t)) {
           continue;
@@ -405,9 +417,11 @@ std::optional<std::vector<Vector2d>> ShortestPathPlanner::Path(
     if (i + 1 < nodes.size() && result->sweeps[i] != 0.0) {
       const Circle& c = circles_[nodes[i].circle];
       const double sweep = result->sweeps[i];
-      const int steps = std::max(2, static_cast<int>(std::abs(sweep) * c.radius / 0.05));
+      const int steps =
+          std::max(2, static_cast<int>(std::abs(sweep) * c.radius / 0.05));
       for (int k = 1; k < steps; ++k) {
-        points.push_back(OnCircle(c.center, c.radius, nodes[i].angle + sweep * k / steps));
+        points.push_back(
+            OnCircle(c.center, c.radius, nodes[i].angle + sweep * k / steps));
       }
     }
   }

@@ -30,7 +30,9 @@ b2Vec2 ToB2(const Vector2d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y())};
 }
 
-Vector2d FromB2(const b2Vec2& p) { return {p.x, p.y}; }
+Vector2d FromB2(const b2Vec2& p) {
+  return {p.x, p.y};
+}
 
 // Path length of a polyline.
 double Length(const std::vector<Vector2d>& points, bool closed) {
@@ -62,9 +64,9 @@ Vector2d MotionPosition(const Vector2d& start, const Motion& motion, double t) {
   const double travelled = motion.speed * std::max(t, 0.0);
   const double lead_in = (motion.waypoints.front() - start).norm();
   if (travelled <= lead_in) {
-    return lead_in > 0.0
-               ? start + (travelled / lead_in) * (motion.waypoints.front() - start)
-               : start;
+    return lead_in > 0.0 ? start + (travelled / lead_in) *
+                                       (motion.waypoints.front() - start)
+                         : start;
   }
   double s = travelled - lead_in;
   const std::vector<Vector2d>& w = motion.waypoints;
@@ -148,9 +150,9 @@ void World::CreateObstacle(size_t index) {
   } else {
     // Box2D polygons are convex with at most 8 vertices: a box is one, a
     // general polygon becomes triangles, in the body's frame.
-    const std::vector<Polygon> pieces =
-        o.shape == ShapeKind::kBox ? std::vector<Polygon>{o.outline}
-                                   : Triangulate(o.outline);
+    const std::vector<Polygon> pieces = o.shape == ShapeKind::kBox
+                                            ? std::vector<Polygon>{o.outline}
+                                            : Triangulate(o.outline);
     for (const Polygon& piece : pieces) {
       std::vector<b2Vec2> vertices;
       for (const Vector2d& p : piece) {
@@ -232,8 +234,8 @@ void World::MoveObstacles() {
 
 void World::Step(double v_command, double omega_command) {
   const RobotSpec& r = scenario_.robot;
-  const double dv = std::clamp(v_command - applied_v_, -r.a_max * dt_,
-                               r.a_max * dt_);
+  const double dv =
+      std::clamp(v_command - applied_v_, -r.a_max * dt_, r.a_max * dt_);
   const double dw = std::clamp(omega_command - applied_omega_,
                                -r.alpha_max * dt_, r.alpha_max * dt_);
   applied_v_ = std::clamp(applied_v_ + dv, -r.v_max, r.v_max);
@@ -260,7 +262,9 @@ double World::measured_v() const {
   return v.x * std::cos(yaw) + v.y * std::sin(yaw);
 }
 
-double World::measured_omega() const { return robot_->GetAngularVelocity(); }
+double World::measured_omega() const {
+  return robot_->GetAngularVelocity();
+}
 
 const BodyTag& World::TagOf(const b2Fixture* fixture) const {
   return tags_[const_cast<b2Fixture*>(fixture)->GetUserData().pointer];

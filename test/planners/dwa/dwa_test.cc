@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "planners/dwa/dwa_core.h"
+#include "planners/idwa/image_obstacles.h"
 #include "planners/motion/footprint_distance.h"
 #include "planners/motion/obstacle_field.h"
-#include "planners/idwa/image_obstacles.h"
 #include "planners/vision/horizon.h"
 #include "test/test_support.h"
 #include "world/sensors/camera_renderer.h"
@@ -23,7 +23,9 @@ using motion::FootprintCircleDistance;
 using motion::FootprintPointDistance;
 using motion::FootprintPolygonDistance;
 
-RobotLimits Jackal() { return RobotLimits{}; }  // 0.508 x 0.43, 1 m/s ...
+RobotLimits Jackal() {
+  return RobotLimits{};
+}  // 0.508 x 0.43, 1 m/s ...
 
 TEST(Dwa, WindowBounds) {
   // From (0.5 m/s, 0.2 rad/s), one 0.1 s period at 1 m/s^2 and 3 rad/s^2.
@@ -57,15 +59,20 @@ TEST(Dwa, ArcEndPose) {
 TEST(Dwa, FootprintDistances) {
   const FootprintPose at{1.0, 2.0, std::numbers::pi / 2};  // Facing +y.
   // Half extents 0.254 (along +y now) by 0.215 (along x).
-  EXPECT_NEAR(FootprintPointDistance(at, 0.254, 0.215, {1.0, 3.0}), 1.0 - 0.254, 1e-12);
-  EXPECT_NEAR(FootprintPointDistance(at, 0.254, 0.215, {2.0, 2.0}), 1.0 - 0.215, 1e-12);
-  EXPECT_NEAR(FootprintPointDistance(at, 0.254, 0.215, {1.215 + 0.3, 2.254 + 0.4}),
-              0.5, 1e-12);
+  EXPECT_NEAR(FootprintPointDistance(at, 0.254, 0.215, {1.0, 3.0}), 1.0 - 0.254,
+              1e-12);
+  EXPECT_NEAR(FootprintPointDistance(at, 0.254, 0.215, {2.0, 2.0}), 1.0 - 0.215,
+              1e-12);
+  EXPECT_NEAR(
+      FootprintPointDistance(at, 0.254, 0.215, {1.215 + 0.3, 2.254 + 0.4}), 0.5,
+      1e-12);
   EXPECT_EQ(FootprintPointDistance(at, 0.254, 0.215, {1.1, 2.1}), 0.0);
   EXPECT_NEAR(FootprintCircleDistance({0, 0, 0}, 0.254, 0.215, {2.0, 0.0}, 0.5),
               2.0 - 0.254 - 0.5, 1e-12);
-  const std::vector<Vector2d> square = {{1, -0.5}, {2, -0.5}, {2, 0.5}, {1, 0.5}};
-  EXPECT_NEAR(FootprintPolygonDistance({0, 0, 0}, 0.254, 0.215, square), 1 - 0.254, 1e-12);
+  const std::vector<Vector2d> square = {
+      {1, -0.5}, {2, -0.5}, {2, 0.5}, {1, 0.5}};
+  EXPECT_NEAR(FootprintPolygonDistance({0, 0, 0}, 0.254, 0.215, square),
+              1 - 0.254, 1e-12);
   EXPECT_EQ(FootprintPolygonDistance({1.5, 0, 0}, 0.254, 0.215, square), 0.0);
 }
 
@@ -76,7 +83,8 @@ TEST(Dwa, ClearanceOfAnArcPastAPoint) {
   config.v_samples = 1;
   config.omega_samples = 1;
   const PointObstacleField side({Vector2d(1.0, 0.5)});
-  const DwaDecision d = Decide(config, Jackal(), 1.0, 0.0, 0.0, {5, 0}, 0.5, side);
+  const DwaDecision d =
+      Decide(config, Jackal(), 1.0, 0.0, 0.0, {5, 0}, 0.5, side);
   ASSERT_EQ(d.candidates.size(), 1u);
   EXPECT_NEAR(d.candidates[0].clearance, 0.5 - 0.215 - 0.05, 1e-9);
   EXPECT_LT(d.candidates[0].collision_time, 0.0);
@@ -88,7 +96,8 @@ TEST(Dwa, ClearanceOfAnArcPastAPoint) {
   const PointObstacleField ahead({Vector2d(1.5, 0.0)});
   // From 1 m/s with a 0.1 s period the window is [0.9, 1.0]; two samples.
   config.v_samples = 2;
-  const DwaDecision e = Decide(config, Jackal(), 1.0, 0.0, 0.1, {5, 0}, 0.5, ahead);
+  const DwaDecision e =
+      Decide(config, Jackal(), 1.0, 0.0, 0.1, {5, 0}, 0.5, ahead);
   ASSERT_EQ(e.candidates.size(), 2u);
   ASSERT_DOUBLE_EQ(e.candidates[1].v, 1.0);
   EXPECT_NEAR(e.candidates[1].collision_time, 1.2, 1e-9);
@@ -97,7 +106,8 @@ TEST(Dwa, ClearanceOfAnArcPastAPoint) {
   // m: rejected) and at t = 0.7 s for 0.9 m/s (free for 0.54 m; needs
   // 0.09 + 0.405 = 0.495 m: admissible).
   const PointObstacleField close({Vector2d(0.9, 0.0)});
-  const DwaDecision f = Decide(config, Jackal(), 1.0, 0.0, 0.1, {5, 0}, 0.5, close);
+  const DwaDecision f =
+      Decide(config, Jackal(), 1.0, 0.0, 0.1, {5, 0}, 0.5, close);
   EXPECT_NEAR(f.candidates[1].collision_time, 0.6, 1e-9);
   EXPECT_EQ(f.candidates[1].rejection, Rejection::kCollision);
   EXPECT_NEAR(f.candidates[0].collision_time, 0.7, 1e-9);
@@ -105,7 +115,8 @@ TEST(Dwa, ClearanceOfAnArcPastAPoint) {
   EXPECT_EQ(f.rejected_collision, 1);
   // At 0.5 m nothing in the window can stop in time: turn in place.
   const PointObstacleField closer({Vector2d(0.5, 0.0)});
-  const DwaDecision g = Decide(config, Jackal(), 1.0, 0.0, 0.1, {5, 0}, 0.5, closer);
+  const DwaDecision g =
+      Decide(config, Jackal(), 1.0, 0.0, 0.1, {5, 0}, 0.5, closer);
   EXPECT_EQ(g.rejected_collision, 2);
   EXPECT_EQ(g.mode, "no_admissible_arc");
   EXPECT_EQ(g.action.v, 0.0);
@@ -131,10 +142,12 @@ TEST(Dwa, ChoosesAmongThreeCandidates) {
   const double r = 0.5 / 0.3;
   const double end_x = r * std::sin(0.6);
   const double end_y = r * (1 - std::cos(0.6));
-  EXPECT_NEAR(d.candidates[2].heading,
-              1 - std::abs(std::atan2(2 - end_y, 5 - end_x) - 0.6) / std::numbers::pi,
-              1e-9);
-  EXPECT_NEAR(d.candidates[1].heading, 1 - std::atan2(2.0, 4.0) / std::numbers::pi, 1e-9);
+  EXPECT_NEAR(
+      d.candidates[2].heading,
+      1 - std::abs(std::atan2(2 - end_y, 5 - end_x) - 0.6) / std::numbers::pi,
+      1e-9);
+  EXPECT_NEAR(d.candidates[1].heading,
+              1 - std::atan2(2.0, 4.0) / std::numbers::pi, 1e-9);
   EXPECT_EQ(d.best, 2);
   EXPECT_NEAR(d.action.omega, 0.3, 1e-12);
   // A tree on the left arc's way: that arc's clearance collapses. With the
@@ -155,7 +168,8 @@ TEST(Dwa, ChoosesAmongThreeCandidates) {
   double top = -1.0;
   for (int i = 0; i < 3; ++i) {
     const Candidate& c = d.candidates[i];
-    const double score = c.heading / sum_h + 5.0 * c.clearance / sum_c + 1.0 / 3.0;
+    const double score =
+        c.heading / sum_h + 5.0 * c.clearance / sum_c + 1.0 / 3.0;
     EXPECT_NEAR(c.score, score, 1e-9);
     if (score > top) {
       top = score;
@@ -170,7 +184,8 @@ TEST(Dwa, ChoosesAmongThreeCandidates) {
 
 TEST(Dwa, StopsAtTheGoal) {
   const PointObstacleField none({});
-  const DwaDecision d = Decide(DwaConfig{}, Jackal(), 0.5, 0.0, 0.1, {0.3, 0.1}, 0.5, none);
+  const DwaDecision d =
+      Decide(DwaConfig{}, Jackal(), 0.5, 0.0, 0.1, {0.3, 0.1}, 0.5, none);
   EXPECT_EQ(d.mode, "at_goal");
   EXPECT_EQ(d.action.v, 0.0);
   EXPECT_EQ(d.action.omega, 0.0);
@@ -228,7 +243,8 @@ TEST(ImageObstacles, SyntheticMaskAndDepth) {
     const Eigen::Vector3d ray = camera.RayInBody(u + 0.5, 299.5);
     depth.at<float>(299, u) = static_cast<float>(3.0 / ray.x());
   }
-  const auto points = idwa::ImageObstaclePoints(VisualHorizon(mask), depth, camera);
+  const auto points =
+      idwa::ImageObstaclePoints(VisualHorizon(mask), depth, camera);
   ASSERT_FALSE(points.empty());
   for (const Vector2d& p : points) {
     EXPECT_NEAR(p.x(), 0.2 + 3.0, 1e-4);
@@ -265,33 +281,41 @@ double BruteForce(const FootprintPose& pose, double hx, double hy,
                                world(-hx, hy)};
   for (int k = 0; k < 4; ++k) {
     for (int i = 0; i < 200; ++i) {
-      rect_samples.push_back(corners[k] + (corners[(k + 1) % 4] - corners[k]) * i / 200.0);
+      rect_samples.push_back(corners[k] +
+                             (corners[(k + 1) % 4] - corners[k]) * i / 200.0);
     }
   }
   for (size_t k = 0; k < polygon.size(); ++k) {
     for (int i = 0; i < 200; ++i) {
-      poly_samples.push_back(polygon[k] + (polygon[(k + 1) % polygon.size()] - polygon[k]) * i / 200.0);
+      poly_samples.push_back(polygon[k] +
+                             (polygon[(k + 1) % polygon.size()] - polygon[k]) *
+                                 i / 200.0);
     }
   }
   auto inside_poly = [&](const Vector2d& p) {
     for (size_t k = 0; k < polygon.size(); ++k) {
       const Vector2d e = polygon[(k + 1) % polygon.size()] - polygon[k];
       const Vector2d d = p - polygon[k];
-      if (e.x() * d.y() - e.y() * d.x() < 0) return false;
+      if (e.x() * d.y() - e.y() * d.x() < 0)
+        return false;
     }
     return true;
   };
   auto inside_rect = [&](const Vector2d& p) {
     const Vector2d d = p - Vector2d(pose.x, pose.y);
-    return std::abs(c * d.x() + s * d.y()) <= hx && std::abs(-s * d.x() + c * d.y()) <= hy;
+    return std::abs(c * d.x() + s * d.y()) <= hx &&
+           std::abs(-s * d.x() + c * d.y()) <= hy;
   };
   double best = 1e9;
   for (const Vector2d& a : rect_samples) {
-    if (inside_poly(a)) return 0.0;
-    for (const Vector2d& b : poly_samples) best = std::min(best, (a - b).norm());
+    if (inside_poly(a))
+      return 0.0;
+    for (const Vector2d& b : poly_samples)
+      best = std::min(best, (a - b).norm());
   }
   for (const Vector2d& b : poly_samples) {
-    if (inside_rect(b)) return 0.0;
+    if (inside_rect(b))
+      return 0.0;
   }
   return best;
 }
@@ -302,12 +326,14 @@ TEST(Dwa, PolygonDistanceAgreesWithBruteForce) {
   for (int trial = 0; trial < 60; ++trial) {
     // A random rotated box (CCW), as Box2D hands them over.
     const Vector2d centre(1.5 * u(rng), 1.5 * u(rng));
-    const double a = 0.1 + 0.4 * std::abs(u(rng)), b = 0.1 + 0.4 * std::abs(u(rng));
+    const double a = 0.1 + 0.4 * std::abs(u(rng)),
+                 b = 0.1 + 0.4 * std::abs(u(rng));
     const double yaw = 3.0 * u(rng);
     std::vector<Vector2d> box;
     for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-      box.push_back(centre + Vector2d(std::cos(yaw) * sx * a - std::sin(yaw) * sy * b,
-                                      std::sin(yaw) * sx * a + std::cos(yaw) * sy * b));
+      box.push_back(centre +
+                    Vector2d(std::cos(yaw) * sx * a - std::sin(yaw) * sy * b,
+                             std::sin(yaw) * sx * a + std::cos(yaw) * sy * b));
     }
     const FootprintPose pose{0.3 * u(rng), 0.3 * u(rng), 3.0 * u(rng)};
     const double exact = FootprintPolygonDistance(pose, 0.254, 0.215, box);

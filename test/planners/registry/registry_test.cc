@@ -1,8 +1,9 @@
+#include "planners/registry/registry.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
-#include "planners/registry/registry.h"
 
 namespace povbench {
 namespace {
@@ -73,11 +74,13 @@ TEST(Params, DefaultsOverridesAndErrors) {
   EXPECT_THAT(problem({{"gian", 2}}),
               HasSubstr("planners[0].params.gian: unknown parameter \"gian\" "
                         "(known: gain, samples, fast, variant)"));
-  EXPECT_THAT(problem({{"gain", 11}}),
-              HasSubstr("planners[0].params.gain: value 11 is outside [0, 10]"));
+  EXPECT_THAT(
+      problem({{"gain", 11}}),
+      HasSubstr("planners[0].params.gain: value 11 is outside [0, 10]"));
   EXPECT_THAT(problem({{"samples", 2.5}}), HasSubstr("expected an integer"));
   EXPECT_THAT(problem({{"fast", 1}}), HasSubstr("expected true or false"));
-  EXPECT_THAT(problem({{"variant", "heavy"}}), HasSubstr("expected one of full|lite"));
+  EXPECT_THAT(problem({{"variant", "heavy"}}),
+              HasSubstr("expected one of full|lite"));
   EXPECT_THAT(problem({{"gain", "high"}}), HasSubstr("expected a number"));
   EXPECT_THAT(problem(nlohmann::json::array()), HasSubstr("must be an object"));
 }
@@ -100,8 +103,8 @@ TEST(Plugin, LoadsTheExampleLibraryAndRunsIt) {
   ASSERT_EQ(info->params.size(), 2u);
   EXPECT_EQ(info->params[0].name, "gain");
   const PlannerContext context{CameraModel{CameraSpec{}}, RobotLimits{}, 0.1};
-  auto planner = info->create(ResolveParams(info->params, {{"speed", 0.8}}, "f", "p"),
-                              context);
+  auto planner = info->create(
+      ResolveParams(info->params, {{"speed", 0.8}}, "f", "p"), context);
   EXPECT_TRUE(planner->needs().mask);
   EXPECT_FALSE(planner->needs().depth);
   // Goal ahead-left with the view clear: forward at 0.8 v_max, turning left

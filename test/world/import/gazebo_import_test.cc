@@ -72,8 +72,8 @@ void ExpectBox(const Obstacle& o, double x, double y, double sx, double sy,
 }
 
 TEST(GazeboImport, ReadsTheSmallWorldWithComposedPoses) {
-  const GazeboImport imported = ImportGazeboWorld(
-      testing::SourcePath("test/world/data/small.world"), {});
+  const GazeboImport imported =
+      ImportGazeboWorld(testing::SourcePath("test/world/data/small.world"), {});
   EXPECT_EQ(imported.cylinders, 4);
   EXPECT_EQ(imported.boxes, 6);
   const std::map<std::string, int> skipped = {
@@ -154,7 +154,8 @@ TEST(GazeboImport, BarnWorldZeroHasItsCylindersOnTheGrid) {
   // 418 <cylinder> elements in the file: a collision and a visual each.
   EXPECT_EQ(imported.cylinders, 209);
   EXPECT_EQ(imported.boxes, 0);
-  EXPECT_EQ(imported.skipped, (std::map<std::string, int>{{"plane collision", 1}}));
+  EXPECT_EQ(imported.skipped,
+            (std::map<std::string, int>{{"plane collision", 1}}));
   // The walls at Gazebo x = -4.425 and -0.075 (radius 0.075) and the row
   // at y = 0.075 bound the obstacles; the goal at y = 13 bounds the top.
   EXPECT_NEAR(imported.offset.x(), 5.5, 1e-12);
@@ -212,8 +213,8 @@ TEST(GazeboImport, CommittedBarnScenariosHaveTheirCylinders) {
       {0, 209},   {25, 187},  {50, 198},  {100, 247}, {125, 317},
       {150, 292}, {200, 349}, {225, 291}, {250, 365}, {299, 277}};
   for (const auto& [n, count] : cylinders) {
-    const std::string file =
-        testing::SourcePath("scenarios/barn/world_" + std::to_string(n) + ".json");
+    const std::string file = testing::SourcePath("scenarios/barn/world_" +
+                                                 std::to_string(n) + ".json");
     const Scenario s = LoadScenario(file);
     EXPECT_EQ(s.name, "barn_" + std::to_string(n));
     EXPECT_EQ(s.obstacles.size(), count) << file;
@@ -249,7 +250,8 @@ TEST(GazeboImport, BadInputIsAnErrorNamingTheFileAndPlace) {
       {"<world name='w'/>", "the root element is <world>, expected <sdf>"},
       {"<sdf><world name='a'/><world name='b'/></sdf>",
        "expected one <world>, found 2"},
-      {OneModel("<collision name='c'><geometry><plane/></geometry></collision>"),
+      {OneModel(
+           "<collision name='c'><geometry><plane/></geometry></collision>"),
        "bad.world: line 2: the world has no static cylinder or box"},
       {OneModel("<collision name='c'><geometry>\n<cylinder><radius>abc</radius>"
                 "</cylinder></geometry></collision>"),
@@ -263,7 +265,8 @@ TEST(GazeboImport, BadInputIsAnErrorNamingTheFileAndPlace) {
        "expected 3 numbers, found 2"},
       {OneModel("<collision name='c'><pose>1 2 3 4 5</pose><geometry><box/>"
                 "</geometry></collision>"),
-       "collision 'c' > pose): expected 6 numbers (x y z roll pitch yaw), found 5"},
+       "collision 'c' > pose): expected 6 numbers (x y z roll pitch yaw), "
+       "found 5"},
       {OneModel("<collision name='c'><pose relative_to='x'>0 0 0 0 0 0</pose>"
                 "<geometry><box/></geometry></collision>"),
        "poses relative to a named frame (relative_to='x') are not supported"},
@@ -285,7 +288,8 @@ TEST(GazeboImport, MissingFileIsAnInputError) {
     ImportGazeboWorld("/nonexistent/nothing.world", {});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/nothing.world: no such file"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("/nonexistent/nothing.world: no such file"));
   }
 }
 
@@ -302,7 +306,8 @@ TEST(GazeboImport, SdfDefaultsAndQuaternionPoses) {
 }
 
 // A .npy file: magic, version, header length, the dict padded to 64 bytes.
-std::string Npy(const std::string& dict, const std::string& data, int major = 1) {
+std::string Npy(const std::string& dict, const std::string& data,
+                int major = 1) {
   const size_t prefix = major == 1 ? 10 : 12;
   std::string header = dict;
   while ((prefix + header.size() + 1) % 64 != 0) {
@@ -335,8 +340,8 @@ TEST(Npy, ReadsAHandMadeFile) {
     data += LittleEndian(v, 8);
   }
   const std::string file = testing::TempDir("npy") + "/path.npy";
-  std::ofstream(file, std::ios::binary)
-      << Npy("{'descr': '<i8', 'fortran_order': False, 'shape': (3, 2), }", data);
+  std::ofstream(file, std::ios::binary) << Npy(
+      "{'descr': '<i8', 'fortran_order': False, 'shape': (3, 2), }", data);
   const NpyArray a = ReadNpy(file);
   EXPECT_EQ(a.shape, (std::vector<size_t>{3, 2}));
   EXPECT_EQ(a.values, (std::vector<int64_t>{26, 0, 25, -1, 3, 29}));
@@ -350,7 +355,8 @@ TEST(Npy, ReadsOtherWidthsAndVersionTwo) {
   EXPECT_EQ(a.shape, (std::vector<size_t>{3}));
   EXPECT_EQ(a.values, (std::vector<int64_t>{-2, 300, 7}));
   const NpyArray b = ParseNpy(
-      Npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 1), }", "\xff\x01"),
+      Npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 1), }",
+          "\xff\x01"),
       "u1.npy");
   EXPECT_EQ(b.values, (std::vector<int64_t>{255, 1}));
 }
@@ -367,7 +373,8 @@ TEST(Npy, RejectsWhatItCannotRead) {
        "fortran_order True is not supported"},
       {Npy("{'descr': '<i8', 'fortran_order': False, 'shape': (3,), }", i8),
        "data: holds 16 bytes, the shape needs 3 values of 8 bytes"},
-      {Npy("{'descr': '<i8', 'fortran_order': False, 'shape': (2,), 'x': 1}", i8),
+      {Npy("{'descr': '<i8', 'fortran_order': False, 'shape': (2,), 'x': 1}",
+           i8),
        "unknown key 'x'"},
       {Npy("{'descr': '<i8', 'shape': (2,), }", i8),
        "needs the keys descr, fortran_order and shape"},
@@ -392,13 +399,14 @@ TEST(Barn, ReferenceLengthAddsStartAndGoalSegments) {
   const Eigen::Vector2d cell = BarnCellToGazebo(0, 29);
   EXPECT_NEAR(cell.x(), -4.575, 1e-12);
   EXPECT_NEAR(cell.y(), 9.425, 1e-12);
-  EXPECT_THROW(BarnReferenceLength(NpyArray{{4}, {1, 2, 3, 4}}, "p.npy"), InputError);
+  EXPECT_THROW(BarnReferenceLength(NpyArray{{4}, {1, 2, 3, 4}}, "p.npy"),
+               InputError);
   EXPECT_THROW(BarnReferenceLength(NpyArray{{0, 2}, {}}, "p.npy"), InputError);
 }
 
 TEST(Barn, ScoreClipsTheTimeBetweenTwoAndEightOptimalTimes) {
   // 10 m at 2 m/s: OT = 5 s.
-  EXPECT_DOUBLE_EQ(BarnScore(10.0, true, 4.0), 0.5);    // Clipped up to 10 s.
+  EXPECT_DOUBLE_EQ(BarnScore(10.0, true, 4.0), 0.5);  // Clipped up to 10 s.
   EXPECT_DOUBLE_EQ(BarnScore(10.0, true, 10.0), 0.5);
   EXPECT_DOUBLE_EQ(BarnScore(10.0, true, 20.0), 0.25);
   EXPECT_DOUBLE_EQ(BarnScore(10.0, true, 40.0), 0.125);
@@ -415,7 +423,8 @@ TEST(Barn, ScenarioExtensionIsReadStrictly) {
   EXPECT_FALSE(testing::ScenarioFromJson(testing::EmptyArena().dump()).barn);
 
   const std::vector<std::pair<nlohmann::json, std::string>> bad = {
-      {{{"reference_length_m", 1}, {"top_speed", 2}}, "barn.top_speed: unknown key"},
+      {{{"reference_length_m", 1}, {"top_speed", 2}},
+       "barn.top_speed: unknown key"},
       {{{"reference_length_m", -1}}, "barn.reference_length_m: must be > 0"},
       {nlohmann::json::object(), "barn"},
       {3, "barn"},
@@ -435,8 +444,8 @@ TEST(Barn, EpisodesAndSummaryCarryTheScore) {
   nlohmann::json j = testing::EmptyArena(10.0, 10.0);
   j["barn"] = {{"reference_length_m", 6.0}};
   const Scenario s = testing::ScenarioFromJson(j.dump());
-  const EpisodeResult e = testing::RunTestEpisode(
-      s, Eigen::Vector3d(2, 5, 0), Eigen::Vector2d(8, 5), "dwa");
+  const EpisodeResult e = testing::RunTestEpisode(s, Eigen::Vector3d(2, 5, 0),
+                                                  Eigen::Vector2d(8, 5), "dwa");
   ASSERT_TRUE(e.extra.contains("barn_score"));
   EXPECT_DOUBLE_EQ(e.extra["barn_score"].get<double>(),
                    BarnScore(6.0, e.success(), e.time_s));

@@ -1,10 +1,11 @@
+#include "world/scenario/poisson_disk.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "test/test_support.h"
 #include "world/geometry/geometry.h"
-#include "world/scenario/poisson_disk.h"
 #include "world/scenario/scenario.h"
 
 namespace povbench {

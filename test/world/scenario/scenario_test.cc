@@ -1,3 +1,5 @@
+#include "world/scenario/scenario.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -7,7 +9,6 @@
 #include "common/input_error.h"
 #include "common/json_node.h"
 #include "test/test_support.h"
-#include "world/scenario/scenario.h"
 
 namespace povbench {
 namespace {
@@ -74,7 +75,8 @@ TEST(Scenario, ReadsEveryDocumentedKey) {
 TEST(Scenario, MalformedJsonNamesFileLineAndColumn) {
   const std::string dir = testing::TempDir("malformed");
   const std::string file = dir + "/broken.json";
-  std::ofstream(file) << "{\n  \"schema\": \"povbench.scenario/1\",\n  \"name\": ]\n}";
+  std::ofstream(file)
+      << "{\n  \"schema\": \"povbench.scenario/1\",\n  \"name\": ]\n}";
   try {
     LoadScenario(file);
     FAIL();
@@ -99,16 +101,20 @@ TEST(Scenario, UnknownKeyIsNamedWithItsPath) {
 }
 
 TEST(Scenario, NegativeRadius) {
-  const InputError e = ParseError(WithObstacle(
-      {{"shape", "circle"}, {"center", {5, 5}}, {"radius", -0.4},
-       {"height", 3}, {"class", "tree"}}));
+  const InputError e = ParseError(WithObstacle({{"shape", "circle"},
+                                                {"center", {5, 5}},
+                                                {"radius", -0.4},
+                                                {"height", 3},
+                                                {"class", "tree"}}));
   EXPECT_EQ(e.place(), "obstacles[0].radius");
   EXPECT_THAT(e.problem(), HasSubstr("> 0"));
 }
 
 TEST(Scenario, StartOverlappingAnObstacle) {
-  nlohmann::json j = WithObstacle({{"shape", "circle"}, {"center", {5, 5}},
-                                   {"radius", 0.5}, {"height", 3},
+  nlohmann::json j = WithObstacle({{"shape", "circle"},
+                                   {"center", {5, 5}},
+                                   {"radius", 0.5},
+                                   {"height", 3},
                                    {"class", "tree"}});
   j["pairs"] = {{{"start", {5.6, 5.0, 0.0}}, {"goal", {15, 15}}}};
   const InputError e = ParseError(j);
@@ -117,9 +123,11 @@ TEST(Scenario, StartOverlappingAnObstacle) {
 }
 
 TEST(Scenario, SelfIntersectingPolygon) {
-  const InputError e = ParseError(WithObstacle(
-      {{"shape", "polygon"}, {"points", {{1, 1}, {3, 3}, {3, 1}, {1, 3}}},
-       {"height", 2}, {"class", "building"}}));
+  const InputError e =
+      ParseError(WithObstacle({{"shape", "polygon"},
+                               {"points", {{1, 1}, {3, 3}, {3, 1}, {1, 3}}},
+                               {"height", 2},
+                               {"class", "building"}}));
   EXPECT_EQ(e.place(), "obstacles[0].points");
   EXPECT_THAT(e.problem(), HasSubstr("self-intersects"));
 }
@@ -138,8 +146,11 @@ TEST(Scenario, OtherMistakes) {
   j["schema"] = "povbench.scenario/2";
   EXPECT_EQ(ParseError(j).place(), "schema");
 
-  j = WithObstacle({{"shape", "circle"}, {"center", {5, 5}}, {"radius", 0.4},
-                    {"height", 3}, {"class", "spaceship"}});
+  j = WithObstacle({{"shape", "circle"},
+                    {"center", {5, 5}},
+                    {"radius", 0.4},
+                    {"height", 3},
+                    {"class", "spaceship"}});
   EXPECT_THAT(ParseError(j).problem(), HasSubstr("unknown class"));
 
   j = testing::EmptyArena();
@@ -154,8 +165,11 @@ TEST(Scenario, OtherMistakes) {
   j["robot"] = {{"physics_rate", 100}, {"control_rate", 30}};
   EXPECT_EQ(ParseError(j).place(), "robot");
 
-  j = WithObstacle({{"shape", "circle"}, {"center", {19.8, 5}},
-                    {"radius", 0.4}, {"height", 3}, {"class", "tree"}});
+  j = WithObstacle({{"shape", "circle"},
+                    {"center", {19.8, 5}},
+                    {"radius", 0.4},
+                    {"height", 3},
+                    {"class", "tree"}});
   EXPECT_THAT(ParseError(j).problem(), HasSubstr("outside the arena"));
 }
 
@@ -180,16 +194,22 @@ TEST(Scenario, ViewExitsTwoOnEveryBadFile) {
   };
   nlohmann::json unknown = testing::EmptyArena();
   unknown["wind"] = 3;
-  nlohmann::json radius = WithObstacle({{"shape", "circle"}, {"center", {5, 5}},
-                                        {"radius", -1}, {"height", 3},
+  nlohmann::json radius = WithObstacle({{"shape", "circle"},
+                                        {"center", {5, 5}},
+                                        {"radius", -1},
+                                        {"height", 3},
                                         {"class", "tree"}});
-  nlohmann::json overlap = WithObstacle({{"shape", "circle"}, {"center", {5, 5}},
-                                         {"radius", 0.5}, {"height", 3},
+  nlohmann::json overlap = WithObstacle({{"shape", "circle"},
+                                         {"center", {5, 5}},
+                                         {"radius", 0.5},
+                                         {"height", 3},
                                          {"class", "tree"}});
   overlap["pairs"] = {{{"start", {5.3, 5.0, 0.0}}, {"goal", {15, 15}}}};
-  nlohmann::json polygon = WithObstacle(
-      {{"shape", "polygon"}, {"points", {{1, 1}, {3, 3}, {3, 1}, {1, 3}}},
-       {"height", 2}, {"class", "building"}});
+  nlohmann::json polygon =
+      WithObstacle({{"shape", "polygon"},
+                    {"points", {{1, 1}, {3, 3}, {3, 1}, {1, 3}}},
+                    {"height", 2},
+                    {"class", "building"}});
   nlohmann::json region = testing::EmptyArena(20.0, 20.0);
   region["ground"]["regions"] = {
       {{"class", "road"}, {"polygon", {{-1, 5}, {5, 5}, {5, 7}, {-1, 7}}}}};
@@ -198,8 +218,10 @@ TEST(Scenario, ViewExitsTwoOnEveryBadFile) {
       {"unknown", unknown.dump(), "wind: unknown key"},
       {"radius", radius.dump(), "obstacles[0].radius: must be > 0"},
       {"overlap", overlap.dump(), "pairs[0].start: the robot's footprint"},
-      {"polygon", polygon.dump(), "obstacles[0].points: polygon self-intersects"},
-      {"region", region.dump(), "ground.regions[0].polygon: the region reaches outside"},
+      {"polygon", polygon.dump(),
+       "obstacles[0].points: polygon self-intersects"},
+      {"region", region.dump(),
+       "ground.regions[0].polygon: the region reaches outside"},
   };
   for (const Case& c : cases) {
     const std::string file = dir + "/" + c.name + ".json";
@@ -223,7 +245,8 @@ TEST(Scenario, ViewWritesTheThreeImages) {
   for (const char* name : {"labels.png", "mask.png", "depth.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + name)) << name;
   }
-  EXPECT_EQ(testing::RunPovbench("view " + testing::SourcePath("scenarios/env3.json") +
+  EXPECT_EQ(testing::RunPovbench("view " +
+                                 testing::SourcePath("scenarios/env3.json") +
                                  " --pose 1,2 --out " + dir)
                 .status,
             2);

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "test/test_support.h"
+#include "world/scenario/semantic_classes.h"
 #include "world/sensors/camera_model.h"
 #include "world/sensors/camera_renderer.h"
-#include "world/scenario/semantic_classes.h"
 #include "world/sim/terrain_map.h"
 #include "world/sim/world.h"
 

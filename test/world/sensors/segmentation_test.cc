@@ -15,8 +15,8 @@
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
-#include "world/sensors/sensor_specs.h"
 #include "world/scenario/semantic_classes.h"
+#include "world/sensors/sensor_specs.h"
 
 namespace povbench {
 namespace {

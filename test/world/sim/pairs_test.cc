@@ -1,3 +1,5 @@
+#include "world/sim/pairs.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -6,7 +8,6 @@
 
 #include "common/input_error.h"
 #include "test/test_support.h"
-#include "world/sim/pairs.h"
 
 namespace povbench {
 namespace {
@@ -53,8 +54,11 @@ TEST(Pairs, SameSeedSamePairsAndPrefixesAgree) {
 TEST(Pairs, UnreachablePairsAreNeverHandedOn) {
   // A wall across the arena, with no way round: every pair lies on one side.
   nlohmann::json j = testing::EmptyArena(20.0, 20.0);
-  j["obstacles"] = {{{"shape", "box"}, {"center", {10, 10}}, {"size", {20, 1}},
-                     {"height", 2}, {"class", "wall"}}};
+  j["obstacles"] = {{{"shape", "box"},
+                     {"center", {10, 10}},
+                     {"size", {20, 1}},
+                     {"height", 2},
+                     {"class", "wall"}}};
   j["episodes"] = {{"pairs", 10}, {"min_distance", 3}, {"max_distance", 15}};
   const Scenario s = testing::ScenarioFromJson(j.dump());
   const ShortestPathPlanner planner(s, s.robot.InscribedRadius());

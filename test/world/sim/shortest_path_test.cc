@@ -1,3 +1,5 @@
+#include "world/sim/shortest_path.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -5,7 +7,6 @@
 
 #include "test/test_support.h"
 #include "world/geometry/geometry.h"
-#include "world/sim/shortest_path.h"
 
 namespace povbench {
 namespace {
@@ -21,9 +22,11 @@ Scenario WithObstacles(const nlohmann::json& obstacles) {
 }
 
 TEST(ShortestPath, AroundOneCircle) {
-  const Scenario s = WithObstacles(
-      {{{"shape", "circle"}, {"center", {15, 15}}, {"radius", 1.0},
-        {"height", 3}, {"class", "tree"}}});
+  const Scenario s = WithObstacles({{{"shape", "circle"},
+                                     {"center", {15, 15}},
+                                     {"radius", 1.0},
+                                     {"height", 3},
+                                     {"class", "tree"}}});
   const ShortestPathPlanner planner(s, kRho);
   // Tangent from 5 m away to the grown circle R, arc over the top, tangent
   // down: 2 sqrt(D^2 - R^2) + R (pi - 2 acos(R / D)).
@@ -43,9 +46,11 @@ TEST(ShortestPath, AroundOneCircle) {
 }
 
 TEST(ShortestPath, AroundASquareByItsCorners) {
-  const Scenario s = WithObstacles(
-      {{{"shape", "box"}, {"center", {15, 15}}, {"size", {2, 2}},
-        {"height", 3}, {"class", "rock"}}});
+  const Scenario s = WithObstacles({{{"shape", "box"},
+                                     {"center", {15, 15}},
+                                     {"size", {2, 2}},
+                                     {"height", 3},
+                                     {"class", "rock"}}});
   const ShortestPathPlanner planner(s, kRho);
   // Over the top: tangent from (10, 15) to the disc about corner (14, 16),
   // its arc to the top (angle pi/2), the 2 m offset edge, and the mirror.
@@ -72,11 +77,16 @@ TEST(ShortestPath, StraightWhenNothingIsInTheWay) {
 TEST(ShortestPath, NarrowGapIsNotPassable) {
   // Two trees 0.4 m apart edge to edge: the 0.43 m disc cannot pass.
   auto trees = [](double r) {
-    return nlohmann::json{
-        {{"shape", "circle"}, {"center", {15, 14}}, {"radius", r},
-         {"height", 3}, {"class", "tree"}},
-        {{"shape", "circle"}, {"center", {15, 16}}, {"radius", r},
-         {"height", 3}, {"class", "tree"}}};
+    return nlohmann::json{{{"shape", "circle"},
+                           {"center", {15, 14}},
+                           {"radius", r},
+                           {"height", 3},
+                           {"class", "tree"}},
+                          {{"shape", "circle"},
+                           {"center", {15, 16}},
+                           {"radius", r},
+                           {"height", 3},
+                           {"class", "tree"}}};
   };
   const Scenario narrow = WithObstacles(trees(0.8));
   const Scenario wide = WithObstacles(trees(0.7));
@@ -89,17 +99,31 @@ TEST(ShortestPath, NarrowGapIsNotPassable) {
 
 TEST(ShortestPath, EnclosedGoalAndBlockedStartAreUnreachable) {
   // A closed room of four walls round (20, 20).
-  const Scenario s = WithObstacles(
-      {{{"shape", "box"}, {"center", {20, 17}}, {"size", {6.5, 0.5}},
-        {"height", 2}, {"class", "wall"}},
-       {{"shape", "box"}, {"center", {20, 23}}, {"size", {6.5, 0.5}},
-        {"height", 2}, {"class", "wall"}},
-       {{"shape", "box"}, {"center", {17, 20}}, {"size", {0.5, 6.5}},
-        {"height", 2}, {"class", "wall"}},
-       {{"shape", "box"}, {"center", {23, 20}}, {"size", {0.5, 6.5}},
-        {"height", 2}, {"class", "wall"}},
-       {{"shape", "circle"}, {"center", {5, 5}}, {"radius", 1.0},
-        {"height", 3}, {"class", "tree"}}});
+  const Scenario s = WithObstacles({{{"shape", "box"},
+                                     {"center", {20, 17}},
+                                     {"size", {6.5, 0.5}},
+                                     {"height", 2},
+                                     {"class", "wall"}},
+                                    {{"shape", "box"},
+                                     {"center", {20, 23}},
+                                     {"size", {6.5, 0.5}},
+                                     {"height", 2},
+                                     {"class", "wall"}},
+                                    {{"shape", "box"},
+                                     {"center", {17, 20}},
+                                     {"size", {0.5, 6.5}},
+                                     {"height", 2},
+                                     {"class", "wall"}},
+                                    {{"shape", "box"},
+                                     {"center", {23, 20}},
+                                     {"size", {0.5, 6.5}},
+                                     {"height", 2},
+                                     {"class", "wall"}},
+                                    {{"shape", "circle"},
+                                     {"center", {5, 5}},
+                                     {"radius", 1.0},
+                                     {"height", 3},
+                                     {"class", "tree"}}});
   const ShortestPathPlanner planner(s, kRho);
   EXPECT_FALSE(planner.Length({3, 25}, {20, 20}).has_value());
   EXPECT_FALSE(planner.Length({5, 5.5}, {25, 25}).has_value());

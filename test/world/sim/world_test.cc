@@ -1,9 +1,10 @@
+#include "world/sim/world.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "test/test_support.h"
-#include "world/sim/world.h"
 
 namespace povbench {
 namespace {
@@ -62,11 +63,16 @@ TEST(World, AccelerationLimitsShapeTheVelocity) {
 }
 
 TEST(World, ClearanceMatchesHandComputedDistances) {
-  const Scenario s = Arena(
-      {{{"shape", "circle"}, {"center", {8, 5}}, {"radius", 0.5},
-        {"height", 3}, {"class", "tree"}},
-       {{"shape", "box"}, {"center", {5, 8.5}}, {"size", {2, 1}},
-        {"height", 1}, {"class", "rock"}}});
+  const Scenario s = Arena({{{"shape", "circle"},
+                             {"center", {8, 5}},
+                             {"radius", 0.5},
+                             {"height", 3},
+                             {"class", "tree"}},
+                            {{"shape", "box"},
+                             {"center", {5, 8.5}},
+                             {"size", {2, 1}},
+                             {"height", 1},
+                             {"class", "rock"}}});
   // Facing the tree: from the front face to the trunk.
   EXPECT_NEAR(World(s, {5, 5, 0}).Clearance(), 8 - 0.5 - 5 - kHalfLength, 1e-5);
   // Turned 90 degrees the side faces the tree; the box (y 8..9) is now
@@ -74,12 +80,15 @@ TEST(World, ClearanceMatchesHandComputedDistances) {
   EXPECT_NEAR(World(s, {5, 5, M_PI / 2}).Clearance(),
               std::min(8 - 0.5 - 5 - kHalfWidth, 8 - 5 - kHalfLength), 1e-5);
   // From a corner diagonally: corner (5.254, 5.215) of a robot at (5, 5).
-  const Scenario corner = Arena({{{"shape", "circle"}, {"center", {7, 7}},
-                                  {"radius", 0.5}, {"height", 3},
+  const Scenario corner = Arena({{{"shape", "circle"},
+                                  {"center", {7, 7}},
+                                  {"radius", 0.5},
+                                  {"height", 3},
                                   {"class", "tree"}}});
-  EXPECT_NEAR(World(corner, {5, 5, 0}).Clearance(),
-              (Vector2d(7, 7) - Vector2d(5 + kHalfLength, 5 + kHalfWidth)).norm() - 0.5,
-              1e-5);
+  EXPECT_NEAR(
+      World(corner, {5, 5, 0}).Clearance(),
+      (Vector2d(7, 7) - Vector2d(5 + kHalfLength, 5 + kHalfWidth)).norm() - 0.5,
+      1e-5);
   // Walls only: the nearest wall from the arena's centre.
   EXPECT_NEAR(World(Arena(), {5, 5, 0}).Clearance(), 5 - kHalfLength, 1e-5);
 }
@@ -88,20 +97,32 @@ TEST(World, MovingObstaclesFollowTheirWaypoints) {
   Motion loop{{{2, 0}, {2, 2}, {0, 2}}, 1.0, true};
   // Lead-in from (0, 0) to (2, 0) takes 2 s, then round the triangle of
   // waypoints (2,0) -> (2,2) -> (0,2) -> (2,0).
-  EXPECT_NEAR((MotionPosition({0, 0}, loop, 1.0) - Vector2d(1, 0)).norm(), 0, 1e-12);
-  EXPECT_NEAR((MotionPosition({0, 0}, loop, 3.0) - Vector2d(2, 1)).norm(), 0, 1e-12);
-  EXPECT_NEAR((MotionPosition({0, 0}, loop, 5.0) - Vector2d(1, 2)).norm(), 0, 1e-12);
+  EXPECT_NEAR((MotionPosition({0, 0}, loop, 1.0) - Vector2d(1, 0)).norm(), 0,
+              1e-12);
+  EXPECT_NEAR((MotionPosition({0, 0}, loop, 3.0) - Vector2d(2, 1)).norm(), 0,
+              1e-12);
+  EXPECT_NEAR((MotionPosition({0, 0}, loop, 5.0) - Vector2d(1, 2)).norm(), 0,
+              1e-12);
   const double period = 4.0 + std::sqrt(8.0);
-  EXPECT_NEAR((MotionPosition({0, 0}, loop, 3.0 + period) - Vector2d(2, 1)).norm(), 0, 1e-9);
+  EXPECT_NEAR(
+      (MotionPosition({0, 0}, loop, 3.0 + period) - Vector2d(2, 1)).norm(), 0,
+      1e-9);
   Motion back_and_forth{{{0, 0}, {4, 0}}, 2.0, false};
-  EXPECT_NEAR((MotionPosition({0, 0}, back_and_forth, 1.5) - Vector2d(3, 0)).norm(), 0, 1e-12);
-  EXPECT_NEAR((MotionPosition({0, 0}, back_and_forth, 2.5) - Vector2d(3, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR(
+      (MotionPosition({0, 0}, back_and_forth, 1.5) - Vector2d(3, 0)).norm(), 0,
+      1e-12);
+  EXPECT_NEAR(
+      (MotionPosition({0, 0}, back_and_forth, 2.5) - Vector2d(3, 0)).norm(), 0,
+      1e-12);
 
-  const Scenario s = Arena({{{"shape", "circle"}, {"center", {2, 2}},
-                             {"radius", 0.3}, {"height", 1.7},
-                             {"class", "person"},
-                             {"motion", {{"waypoints", {{2, 2}, {6, 2}}},
-                                         {"speed", 0.5}, {"loop", false}}}}});
+  const Scenario s = Arena(
+      {{{"shape", "circle"},
+        {"center", {2, 2}},
+        {"radius", 0.3},
+        {"height", 1.7},
+        {"class", "person"},
+        {"motion",
+         {{"waypoints", {{2, 2}, {6, 2}}}, {"speed", 0.5}, {"loop", false}}}}});
   World world(s, {5, 8, 0});
   for (int k = 0; k < 300; ++k) {
     world.Step(0.0, 0.0);
@@ -113,11 +134,16 @@ TEST(World, MovingObstaclesFollowTheirWaypoints) {
 }
 
 TEST(World, ObstaclesNearReturnsCurrentGeometry) {
-  const Scenario s = Arena(
-      {{{"shape", "circle"}, {"center", {3, 3}}, {"radius", 0.4},
-        {"height", 3}, {"class", "tree"}},
-       {{"shape", "polygon"}, {"points", {{6, 6}, {8, 6}, {8, 8}, {7, 7.2}, {6, 8}}},
-        {"height", 2}, {"class", "building"}}});
+  const Scenario s =
+      Arena({{{"shape", "circle"},
+              {"center", {3, 3}},
+              {"radius", 0.4},
+              {"height", 3},
+              {"class", "tree"}},
+             {{"shape", "polygon"},
+              {"points", {{6, 6}, {8, 6}, {8, 8}, {7, 7.2}, {6, 8}}},
+              {"height", 2},
+              {"class", "building"}}});
   const World world(s, {5, 2, 0});
   const auto tree = world.ObstaclesNear({3, 3}, 0.5);
   ASSERT_EQ(tree.size(), 1u);
