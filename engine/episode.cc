@@ -1,13 +1,13 @@
 #include "engine/episode.h"
 
 #include <cmath>
-#include <deque>
 #include <exception>
 #include <limits>
 #include <memory>
 #include <optional>
 
 #include "engine/compute_timer.h"
+#include "engine/episode_meter.h"
 
 namespace povbench {
 
@@ -49,20 +49,6 @@ std::optional<std::string> CheckAction(const Action& a, const RobotLimits& r) {
   return std::nullopt;
 }
 
-// Root mean square of the second difference of a series over dt^2.
-double JerkRms(const std::vector<double>& series, double dt) {
-  if (series.size() < 3) {
-    return 0.0;
-  }
-  double sum = 0.0;
-  for (size_t i = 2; i < series.size(); ++i) {
-    const double j =
-        (series[i] - 2.0 * series[i - 1] + series[i - 2]) / (dt * dt * dt);
-    sum += j * j;
-  }
-  return std::sqrt(sum / (series.size() - 2));
-}
-
 }  // namespace
 
 EpisodeResult UnstartedEpisode(const EpisodeSetup& setup) {
@@ -74,177 +60,203 @@ EpisodeResult UnstartedEpisode(const EpisodeSetup& setup) {
   return result;
 }
 
+namespace {
+
+// One episode in progress: the world, the sensors and the planner, driven
+// tick by tick (see RunEpisode).
+class EpisodeRun {
+ public:
+  EpisodeRun(const EpisodeSetup& setup, Planner& planner,
+             const TickCallback& on_tick)
+      : setup_(setup),
+        scenario_(*setup.scenario),
+        planner_(planner),
+        on_tick_(on_tick),
+        start_{setup.pair.start.x(), setup.pair.start.y(), setup.pair.start.z()},
+        world_(scenario_, start_),
+        rng_(setup.seed),
+        odometry_(setup.odometry, start_, setup.pair.goal, &rng_),
+        segmentation_(setup.segmentation, scenario_.navigable,
+                      scenario_.ground_class),
+        needs_(planner.needs()),
+        camera_(scenario_.camera),
+        control_dt_(1.0 / scenario_.robot.control_rate),
+        steps_per_tick_(static_cast<int>(std::lround(
+            scenario_.robot.physics_rate / scenario_.robot.control_rate))),
+        meter_(scenario_.episodes, start_.xy(), setup.pair.goal, control_dt_),
+        result_(UnstartedEpisode(setup)) {
+    if (needs_.camera()) {
+      renderer_ = std::make_unique<CameraRenderer>(camera_);
+    }
+    const RobotSpec& robot = scenario_.robot;
+    obs_.camera = &camera_;
+    obs_.goal_tolerance = scenario_.episodes.goal_tolerance;
+    obs_.robot = {robot.footprint, robot.v_max, robot.omega_max, robot.a_max,
+                  robot.alpha_max};
+    obs_.dt = control_dt_;
+  }
+
+  EpisodeResult Run() {
+    while (!done_) {
+      if (setup_.cancel != nullptr &&
+          setup_.cancel->load(std::memory_order_relaxed)) {
+        Finish(Outcome::kTimeout, "cancelled");
+        break;
+      }
+      if (world_.steps() % steps_per_tick_ == 0 && !ControlTick()) {
+        break;
+      }
+      PhysicsStep();
+    }
+    return Result();
+  }
+
+ private:
+  void Finish(Outcome outcome, std::string reason) {
+    result_.outcome = outcome;
+    result_.reason = std::move(reason);
+    done_ = true;
+  }
+
+  // Sense: the camera (only what the planner needs), the segmentation
+  // model, the mask, the goal through odometry, reference geometry.
+  void Sense() {
+    obs_.time = world_.time();
+    obs_.v = world_.measured_v();
+    obs_.omega = world_.measured_omega();
+    obs_.goal_body = odometry_.GoalInBody();
+    if (renderer_) {
+      renderer_->Render(world_, *setup_.terrain, &frame_);
+      const cv::Mat& labels = segmentation_.Apply(frame_.labels, &rng_);
+      obs_.labels = needs_.labels ? labels : cv::Mat();
+      if (needs_.mask) {
+        NavigabilityMask(labels, scenario_.navigable, &obs_.mask);
+      }
+      obs_.depth = needs_.depth ? frame_.depth : cv::Mat();
+    }
+    if (needs_.reference_obstacles) {
+      reference_ = ReferenceObstacles(world_, needs_.reference_radius);
+      obs_.reference_obstacles = &reference_;
+    }
+  }
+
+  // The planner's action, timed; false when it threw.
+  bool Decide(PlannerTrace* trace) {
+    ComputeTimer timer;
+    try {
+      timer.Start();
+      action_ = planner_.Act(obs_, trace);
+      wall_ms_.push_back(timer.WallMs());
+      result_.compute_hist.Add(wall_ms_.back());
+      cpu_ms_.push_back(timer.CpuMs());
+      result_.compute_cpu_hist.Add(cpu_ms_.back());
+    } catch (const std::exception& e) {
+      Finish(Outcome::kPlannerError,
+             std::string("the planner threw: ") + e.what());
+      return false;
+    } catch (...) {
+      Finish(Outcome::kPlannerError,
+             "the planner threw a non-standard exception");
+      return false;
+    }
+    ++result_.actions;
+    if (auto why = CheckAction(action_, obs_.robot)) {
+      Finish(Outcome::kPlannerError, *why);
+      return false;
+    }
+    return true;
+  }
+
+  // A control tick: sense, decide, check; false when the episode ended.
+  bool ControlTick() {
+    const Pose2 pose = world_.robot_pose();
+    const double clearance = world_.Clearance();
+    Sense();
+    if (setup_.record_trajectory) {
+      result_.trajectory.push_back(
+          {world_.time(), pose.x, pose.y, pose.yaw, obs_.v, obs_.omega});
+    }
+    meter_.OnTick(clearance, obs_.v, obs_.omega);
+    if (on_tick_) {
+      trace_.Clear();
+    }
+    if (!Decide(on_tick_ ? &trace_ : nullptr)) {
+      return false;
+    }
+    if (on_tick_) {
+      on_tick_({tick_, world_.time(), pose, &obs_,
+                renderer_ ? &frame_ : nullptr, &trace_, action_, clearance});
+    }
+    ++tick_;
+    return true;
+  }
+
+  // A physics step under the action, then the end conditions.
+  void PhysicsStep() {
+    world_.Step(action_.v, action_.omega);
+    const Pose2 pose = world_.robot_pose();
+    odometry_.Update(pose);
+    meter_.OnStep(pose.xy(),
+                  scenario_.navigable[setup_.terrain->ClassAt(pose.xy())]);
+    const EpisodeSpec& e = scenario_.episodes;
+    if (world_.touching()) {
+      result_.collisions = world_.contacts_begun();
+      Finish(Outcome::kCollision, "contact with an obstacle at t=" +
+                                      std::to_string(world_.time()) + " s");
+    } else if (meter_.goal_distance() <= e.goal_tolerance) {
+      Finish(Outcome::kSuccess, "");
+    } else if (world_.time() >= e.time_limit - 1e-9) {
+      Finish(Outcome::kTimeout, "");
+    } else if (world_.steps() % steps_per_tick_ == 0) {
+      if (auto why = meter_.Stuck(world_.time())) {
+        Finish(Outcome::kStuck, *why);
+      }
+    }
+  }
+
+  EpisodeResult Result() {
+    result_.time_s = world_.time();
+    meter_.Finish(world_.Clearance(), &result_);
+    if (scenario_.barn) {
+      result_.barn_score = BarnScore(scenario_.barn->reference_length_m,
+                                     result_.success(), result_.time_s);
+    }
+    result_.compute_ms = SummarizeTimes(std::move(wall_ms_));
+    result_.compute_cpu_ms = SummarizeTimes(std::move(cpu_ms_));
+    return std::move(result_);
+  }
+
+  const EpisodeSetup& setup_;
+  const Scenario& scenario_;
+  Planner& planner_;
+  const TickCallback& on_tick_;
+  const Pose2 start_;
+  World world_;
+  Rng rng_;
+  Odometry odometry_;
+  SegmentationModel segmentation_;
+  const PlannerNeeds needs_;
+  const CameraModel camera_;
+  const double control_dt_;
+  const int steps_per_tick_;
+  EpisodeMeter meter_;
+  EpisodeResult result_;
+  std::unique_ptr<CameraRenderer> renderer_;
+  CameraFrame frame_;
+  Observation obs_;
+  std::vector<ReferenceObstacle> reference_;
+  PlannerTrace trace_;
+  std::vector<double> wall_ms_, cpu_ms_;
+  Action action_;
+  bool done_ = false;
+  int tick_ = 0;
+};
+
+}  // namespace
+
 EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
                          const TickCallback& on_tick) {
-  const Scenario& scenario = *setup.scenario;
-  const RobotSpec& robot = scenario.robot;
-  EpisodeResult result = UnstartedEpisode(setup);
-
-  const Pose2 start{setup.pair.start.x(), setup.pair.start.y(),
-                    setup.pair.start.z()};
-  World world(scenario, start);
-  Rng rng(setup.seed);
-  Odometry odometry(setup.odometry, start, setup.pair.goal, &rng);
-  SegmentationModel segmentation(setup.segmentation, scenario.navigable,
-                                 scenario.ground_class);
-
-  const PlannerNeeds needs = planner.needs();
-  const CameraModel camera(scenario.camera);
-  std::unique_ptr<CameraRenderer> renderer;
-  if (needs.camera()) {
-    renderer = std::make_unique<CameraRenderer>(camera);
-  }
-  CameraFrame frame;
-  Observation obs;
-  obs.camera = &camera;
-  obs.goal_tolerance = scenario.episodes.goal_tolerance;
-  obs.robot = {robot.footprint, robot.v_max, robot.omega_max, robot.a_max,
-               robot.alpha_max};
-  const double control_dt = 1.0 / robot.control_rate;
-  obs.dt = control_dt;
-  const int steps_per_tick =
-      static_cast<int>(std::lround(robot.physics_rate / robot.control_rate));
-  std::vector<ReferenceObstacle> reference;
-  PlannerTrace trace;
-
-  std::vector<double> wall_ms, cpu_ms, v_series, omega_series;
-  std::deque<std::pair<double, double>> progress;  // (time, best distance)
-  double best_distance = (setup.pair.goal - start.xy()).norm();
-  double min_clearance = std::numeric_limits<double>::infinity();
-  Action action;
-  Pose2 previous = start;
-  bool done = false;
-  int tick = 0;
-  auto finish = [&](Outcome outcome, std::string reason) {
-    result.outcome = outcome;
-    result.reason = std::move(reason);
-    done = true;
-  };
-
-  while (!done) {
-    if (setup.cancel != nullptr &&
-        setup.cancel->load(std::memory_order_relaxed)) {
-      finish(Outcome::kTimeout, "cancelled");
-      break;
-    }
-    if (world.steps() % steps_per_tick == 0) {
-      // A control tick: sense, decide, check.
-      const Pose2 pose = world.robot_pose();
-      const double clearance = world.Clearance();
-      min_clearance = std::min(min_clearance, clearance);
-      obs.time = world.time();
-      obs.v = world.measured_v();
-      obs.omega = world.measured_omega();
-      obs.goal_body = odometry.GoalInBody();
-      if (renderer) {
-        renderer->Render(world, *setup.terrain, &frame);
-        const cv::Mat& labels = segmentation.Apply(frame.labels, &rng);
-        obs.labels = needs.labels ? labels : cv::Mat();
-        if (needs.mask) {
-          NavigabilityMask(labels, scenario.navigable, &obs.mask);
-        }
-        obs.depth = needs.depth ? frame.depth : cv::Mat();
-      }
-      if (needs.reference_obstacles) {
-        reference = ReferenceObstacles(world, needs.reference_radius);
-        obs.reference_obstacles = &reference;
-      }
-      if (setup.record_trajectory) {
-        result.trajectory.push_back(
-            {world.time(), pose.x, pose.y, pose.yaw, obs.v, obs.omega});
-      }
-      v_series.push_back(obs.v);
-      omega_series.push_back(obs.omega);
-      PlannerTrace* trace_ptr = nullptr;
-      if (on_tick) {
-        trace.Clear();
-        trace_ptr = &trace;
-      }
-      ComputeTimer timer;
-      try {
-        timer.Start();
-        action = planner.Act(obs, trace_ptr);
-        wall_ms.push_back(timer.WallMs());
-        result.compute_hist.Add(wall_ms.back());
-        cpu_ms.push_back(timer.CpuMs());
-        result.compute_cpu_hist.Add(cpu_ms.back());
-      } catch (const std::exception& e) {
-        finish(Outcome::kPlannerError,
-               std::string("the planner threw: ") + e.what());
-        break;
-      } catch (...) {
-        finish(Outcome::kPlannerError,
-               "the planner threw a non-standard exception");
-        break;
-      }
-      ++result.actions;
-      if (auto why = CheckAction(action, obs.robot)) {
-        finish(Outcome::kPlannerError, *why);
-        break;
-      }
-      if (on_tick) {
-        on_tick({tick, world.time(), pose, &obs, renderer ? &frame : nullptr,
-                 &trace, action, clearance});
-      }
-      ++tick;
-    }
-
-    world.Step(action.v, action.omega);
-    const Pose2 pose = world.robot_pose();
-    odometry.Update(pose);
-    const double moved = (pose.xy() - previous.xy()).norm();
-    result.path_length_m += moved;
-    if (!scenario.navigable[setup.terrain->ClassAt(pose.xy())]) {
-      result.nonnavigable_m += moved;
-    }
-    previous = pose;
-    const double distance = (setup.pair.goal - pose.xy()).norm();
-    best_distance = std::min(best_distance, distance);
-
-    if (world.touching()) {
-      result.collisions = world.contacts_begun();
-      finish(Outcome::kCollision, "contact with an obstacle at t=" +
-                                      std::to_string(world.time()) + " s");
-    } else if (distance <= scenario.episodes.goal_tolerance) {
-      finish(Outcome::kSuccess, "");
-    } else if (world.time() >= scenario.episodes.time_limit - 1e-9) {
-      finish(Outcome::kTimeout, "");
-    } else if (world.steps() % steps_per_tick == 0) {
-      // Stuck: the best distance has not improved by stuck_progress over
-      // the last stuck_window seconds.
-      progress.emplace_back(world.time(), best_distance);
-      const double window = scenario.episodes.stuck_window;
-      while (progress.size() > 1 &&
-             progress[1].first <= world.time() - window) {
-        progress.pop_front();
-      }
-      if (world.time() >= window &&
-          progress.front().first <= world.time() - window + 1e-9 &&
-          progress.front().second - best_distance <
-              scenario.episodes.stuck_progress) {
-        finish(Outcome::kStuck,
-               "less than " + std::to_string(scenario.episodes.stuck_progress) +
-                   " m of progress in " + std::to_string(window) + " s");
-      }
-    }
-  }
-
-  result.time_s = world.time();
-  result.final_distance_m = (setup.pair.goal - world.robot_pose().xy()).norm();
-  result.min_clearance_m = std::min(min_clearance, world.Clearance());
-  result.spl = result.success()
-                   ? result.optimal_length_m /
-                         std::max(result.path_length_m, result.optimal_length_m)
-                   : 0.0;
-  if (scenario.barn) {
-    result.extra["barn_score"] = BarnScore(scenario.barn->reference_length_m,
-                                           result.success(), result.time_s);
-  }
-  result.jerk_rms = JerkRms(v_series, control_dt);
-  result.angular_jerk_rms = JerkRms(omega_series, control_dt);
-  result.compute_ms = SummarizeTimes(std::move(wall_ms));
-  result.compute_cpu_ms = SummarizeTimes(std::move(cpu_ms));
-  return result;
+  return EpisodeRun(setup, planner, on_tick).Run();
 }
 
 }  // namespace povbench

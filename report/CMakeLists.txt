@@ -4,8 +4,11 @@
 add_library(povbench_report
   episode_result.cc
   gate.cc
+  metrics.cc
   report.cc
+  report_io.cc
   stats.cc
+  summary.cc
   table.cc)
 target_include_directories(povbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_report PUBLIC povbench_common

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <set>
 #include <stdexcept>
+
+#include "report/metrics.h"
 
 namespace povbench {
 
@@ -44,11 +47,6 @@ double Quantile(const std::vector<double>& sorted, double q) {
   const size_t lo = static_cast<size_t>(std::floor(position));
   const size_t hi = std::min(lo + 1, sorted.size() - 1);
   return sorted[lo] + (position - lo) * (sorted[hi] - sorted[lo]);
-}
-
-// Infinity (no obstacle at all) is written as null.
-nlohmann::json Finite(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
 double NumberOr(const nlohmann::json& j, const char* key, double fallback) {
@@ -102,6 +100,62 @@ void ReadHistogram(const nlohmann::json& j, const char* key, TimeHistogram* h) {
     }
     h->bins[std::stoi(it.key())] = it.value().get<int>();
   }
+}
+
+// A metric's value as written: integers for counts, null for an infinite
+// distance (no obstacle at all).
+nlohmann::json MetricJson(const MetricDef& m, double value) {
+  if (m.infinite_is_null && !std::isfinite(value)) {
+    return nullptr;
+  }
+  if (std::holds_alternative<int EpisodeResult::*>(m.member)) {
+    return static_cast<int>(value);
+  }
+  return value;
+}
+
+void ReadMetric(const nlohmann::json& j, const MetricDef& m,
+                EpisodeResult* r) {
+  const auto it = j.find(m.key);
+  if (it == j.end() || it->is_null()) {
+    return;  // Absent, or null for "none": the default stands.
+  }
+  if (!it->is_number()) {
+    throw std::invalid_argument("\"" + std::string(m.key) +
+                                "\" is not a number");
+  }
+  SetMetric(m, it->get<double>(), r);
+}
+
+nlohmann::json TrajectoryJson(const std::vector<TrajectorySample>& samples) {
+  // Rounded to 0.1 mm, 1e-5 rad and 1 ms: enough for every plot and
+  // render, and a paper suite's trajectories fit in a third of the bytes
+  // that 17 significant digits take. Dividing by the scale (not
+  // multiplying by its inverse) gives the double nearest the decimal,
+  // which prints short.
+  const auto round = [](double x, double scale) {
+    return std::round(x * scale) / scale;
+  };
+  nlohmann::json t = nlohmann::json::array();
+  for (const TrajectorySample& s : samples) {
+    t.push_back({round(s.t, 1e3), round(s.x, 1e4), round(s.y, 1e4),
+                 round(s.yaw, 1e5), round(s.v, 1e4), round(s.omega, 1e4)});
+  }
+  return t;
+}
+
+std::vector<TrajectorySample> TrajectoryFromJson(const nlohmann::json& t) {
+  std::vector<TrajectorySample> out;
+  for (const auto& s : t) {
+    if (!s.is_array() || s.size() < 6) {
+      throw std::invalid_argument(
+          "a trajectory sample is [t, x, y, yaw, v, omega]");
+    }
+    out.push_back({s[0].get<double>(), s[1].get<double>(), s[2].get<double>(),
+                   s[3].get<double>(), s[4].get<double>(),
+                   s[5].get<double>()});
+  }
+  return out;
 }
 
 }  // namespace
@@ -167,40 +221,21 @@ nlohmann::json ToJson(const EpisodeResult& r) {
       {"planner", r.planner},
       {"outcome", OutcomeName(r.outcome)},
       {"reason", r.reason},
-      {"time_s", r.time_s},
-      {"path_length_m", r.path_length_m},
-      {"optimal_length_m", r.optimal_length_m},
-      {"spl", r.spl},
-      {"min_clearance_m", Finite(r.min_clearance_m)},
-      {"collisions", r.collisions},
-      {"nonnavigable_m", r.nonnavigable_m},
-      {"jerk_rms", r.jerk_rms},
-      {"angular_jerk_rms", r.angular_jerk_rms},
-      {"final_distance_m", r.final_distance_m},
-      {"actions", r.actions},
       {"compute_ms", StatsJson(r.compute_ms)},
       {"compute_cpu_ms", StatsJson(r.compute_cpu_ms)},
+      {"compute_hist", HistogramJson(r.compute_hist)},
+      {"compute_cpu_hist", HistogramJson(r.compute_cpu_hist)},
   };
-  j["compute_hist"] = HistogramJson(r.compute_hist);
-  j["compute_cpu_hist"] = HistogramJson(r.compute_cpu_hist);
+  for (const MetricDef& m : EpisodeMetrics()) {
+    if (const std::optional<double> value = MetricValue(m, r)) {
+      j[m.key] = MetricJson(m, *value);
+    }
+  }
   for (auto it = r.extra.begin(); it != r.extra.end(); ++it) {
     j[it.key()] = it.value();
   }
   if (!r.trajectory.empty()) {
-    nlohmann::json t = nlohmann::json::array();
-    // Rounded to 0.1 mm, 1e-5 rad and 1 ms: enough for every plot and
-    // render, and a paper suite's trajectories fit in a third of the bytes
-    // that 17 significant digits take.
-    // Dividing by the scale (not multiplying by its inverse) gives the
-    // double nearest the decimal, which prints short.
-    const auto round = [](double x, double scale) {
-      return std::round(x * scale) / scale;
-    };
-    for (const TrajectorySample& s : r.trajectory) {
-      t.push_back({round(s.t, 1e3), round(s.x, 1e4), round(s.y, 1e4),
-                   round(s.yaw, 1e5), round(s.v, 1e4), round(s.omega, 1e4)});
-    }
-    j["trajectory"] = std::move(t);
+    j["trajectory"] = TrajectoryJson(r.trajectory);
   }
   return j;
 }
@@ -209,7 +244,6 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   if (!j.is_object()) {
     throw std::invalid_argument("an episode must be an object");
   }
-  EpisodeResult r;
   for (const char* key : {"scenario", "planner", "outcome"}) {
     if (!j.contains(key) || !j[key].is_string()) {
       throw std::invalid_argument(std::string("missing string \"") + key +
@@ -219,65 +253,34 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   if (!j.contains("pair") || !j["pair"].is_number_integer()) {
     throw std::invalid_argument("missing integer \"pair\"");
   }
+  EpisodeResult r;
   r.scenario = j["scenario"].get<std::string>();
   r.pair = j["pair"].get<int>();
   r.planner = j["planner"].get<std::string>();
   r.outcome = OutcomeFromName(j["outcome"].get<std::string>());
   r.reason = j.value("reason", "");
-  r.time_s = NumberOr(j, "time_s", 0.0);
-  r.path_length_m = NumberOr(j, "path_length_m", 0.0);
-  r.optimal_length_m = NumberOr(j, "optimal_length_m", 0.0);
-  r.spl = NumberOr(j, "spl", 0.0);
-  r.min_clearance_m =
-      NumberOr(j, "min_clearance_m", std::numeric_limits<double>::infinity());
-  r.collisions = static_cast<int>(NumberOr(j, "collisions", 0.0));
-  r.nonnavigable_m = NumberOr(j, "nonnavigable_m", 0.0);
-  r.jerk_rms = NumberOr(j, "jerk_rms", 0.0);
-  r.angular_jerk_rms = NumberOr(j, "angular_jerk_rms", 0.0);
-  r.final_distance_m = NumberOr(j, "final_distance_m", 0.0);
-  r.actions = static_cast<int>(NumberOr(j, "actions", 0.0));
-  if (j.contains("compute_ms"))
-    r.compute_ms = StatsFromJson(j["compute_ms"]);
-  if (j.contains("compute_cpu_ms"))
+  r.min_clearance_m = std::numeric_limits<double>::infinity();
+  std::set<std::string> known = {"scenario",       "pair",
+                                 "planner",        "outcome",
+                                 "reason",         "compute_ms",
+                                 "compute_cpu_ms", "compute_hist",
+                                 "compute_cpu_hist", "trajectory"};
+  for (const MetricDef& m : EpisodeMetrics()) {
+    known.insert(std::string(m.key));
+    ReadMetric(j, m, &r);
+  }
+  if (j.contains("compute_ms")) r.compute_ms = StatsFromJson(j["compute_ms"]);
+  if (j.contains("compute_cpu_ms")) {
     r.compute_cpu_ms = StatsFromJson(j["compute_cpu_ms"]);
+  }
   ReadHistogram(j, "compute_hist", &r.compute_hist);
   // Absent from reports older than the CPU-time gate: left empty.
   ReadHistogram(j, "compute_cpu_hist", &r.compute_cpu_hist);
   if (j.contains("trajectory") && j["trajectory"].is_array()) {
-    for (const auto& s : j["trajectory"]) {
-      if (!s.is_array() || s.size() < 6) {
-        throw std::invalid_argument(
-            "a trajectory sample is [t, x, y, yaw, v, omega]");
-      }
-      r.trajectory.push_back({s[0].get<double>(), s[1].get<double>(),
-                              s[2].get<double>(), s[3].get<double>(),
-                              s[4].get<double>(), s[5].get<double>()});
-    }
+    r.trajectory = TrajectoryFromJson(j["trajectory"]);
   }
-  static const char* kKnown[] = {"scenario",
-                                 "pair",
-                                 "planner",
-                                 "outcome",
-                                 "reason",
-                                 "time_s",
-                                 "path_length_m",
-                                 "optimal_length_m",
-                                 "spl",
-                                 "min_clearance_m",
-                                 "collisions",
-                                 "nonnavigable_m",
-                                 "jerk_rms",
-                                 "angular_jerk_rms",
-                                 "final_distance_m",
-                                 "actions",
-                                 "compute_ms",
-                                 "compute_cpu_ms",
-                                 "compute_hist",
-                                 "compute_cpu_hist",
-                                 "trajectory"};
   for (auto it = j.begin(); it != j.end(); ++it) {
-    if (std::find(std::begin(kKnown), std::end(kKnown), it.key()) ==
-        std::end(kKnown)) {
+    if (!known.count(it.key())) {
       r.extra[it.key()] = it.value();
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,9 @@ struct TrajectorySample {
   double t, x, y, yaw, v, omega;
 };
 
-// One episode's result: the keys of DESIGN.md section 9 and more.
+// One episode's result: its key, how it ended and its metrics. The metrics'
+// JSON keys, units and pooling are declared in report/metrics.h, the one
+// place that reads and writes them.
 struct EpisodeResult {
   std::string scenario;
   int pair = 0;
@@ -62,12 +65,17 @@ struct EpisodeResult {
   double angular_jerk_rms = 0.0;
   double final_distance_m = 0.0;  // To the goal.
   int actions = 0;
-  ComputeStats compute_ms;         // Wall time around the planner call.
-  ComputeStats compute_cpu_ms;     // Thread CPU time around it.
-  TimeHistogram compute_hist;      // Of compute_ms, for pooled percentiles.
-  TimeHistogram compute_cpu_hist;  // Of compute_cpu_ms, likewise.
+  // Absent from reports made before it was measured.
+  std::optional<double> near_miss_s;
+  std::optional<double> barn_score;  // Scenarios with `barn` only.
+  ComputeStats compute_ms;           // Wall time around the planner call.
+  ComputeStats compute_cpu_ms;       // Thread CPU time around it.
+  TimeHistogram compute_hist;        // Of compute_ms, for pooled percentiles.
+  TimeHistogram compute_cpu_hist;    // Of compute_cpu_ms, likewise.
   std::vector<TrajectorySample> trajectory;  // Optional, at control ticks.
-  nlohmann::json extra = nlohmann::json::object();  // Study-specific keys.
+  // Keys this version does not know, kept so that merging and rewriting a
+  // report loses nothing.
+  nlohmann::json extra = nlohmann::json::object();
 
   bool success() const { return outcome == Outcome::kSuccess; }
 };

@@ -1,12 +1,14 @@
 #include "report/gate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "common/json_node.h"
+#include "report/metrics.h"
 #include "report/stats.h"
 
 namespace povbench {
@@ -16,7 +18,7 @@ GateRules ReadGateRules(const std::string& file) {
   const JsonNode root(doc, file, "");
   root.ExpectOnlyKeys({"success_drop", "mcnemar_alpha", "spl_drop",
                        "collisions_increase", "compute_p95_ratio",
-                       "compute_floor_ms", "compute_clock"});
+                       "compute_floor_ms", "compute_clock", "metrics"});
   GateRules r;
   r.success_drop = root.NumberOr("success_drop", r.success_drop);
   r.mcnemar_alpha = root.NumberOr("mcnemar_alpha", r.mcnemar_alpha);
@@ -32,10 +34,38 @@ GateRules ReadGateRules(const std::string& file) {
       clock.Fail("expected \"cpu\" or \"wall\"");
     }
   }
+  if (root.Has("metrics")) {
+    const JsonNode metrics = root.At("metrics");
+    metrics.ExpectObject();
+    for (const auto& [key, value] : metrics.raw().items()) {
+      const MetricDef* m = FindMetric(key);
+      if (m == nullptr || m->summary_key != key || m->better == Better::kNone) {
+        metrics.At(key).Fail("not a summary metric with a better direction");
+      }
+      r.metric_limits[key] = metrics.At(key).Number();
+    }
+  }
   return r;
 }
 
 namespace {
+
+// A metric may worsen by at most `limit` (in the direction the metric table
+// calls worse); a negative limit switches the check off.
+GateCheck CheckMetric(const MetricDef& m, const std::string& rule,
+                      double limit, const SummaryRow& was,
+                      const SummaryRow& now) {
+  const bool higher = m.better == Better::kHigher;
+  const double before = was.Metric(m.summary_key);
+  const double after = now.Metric(m.summary_key);
+  const double bound = higher ? before - limit : before + limit;
+  auto text = [&](double x) {
+    return m.decimals == 0 ? std::to_string(std::lround(x)) : Fixed(x, 3);
+  };
+  const bool ok = higher ? after >= bound - 1e-12 : after <= bound + 1e-12;
+  return {now.scenario, now.planner, rule, text(before), text(after),
+          (higher ? ">= " : "<= ") + text(bound), ok};
+}
 
 // Paired success counts of a planner in one scenario (or all) between the
 // two reports: pairs only the baseline completed, and only the current.
@@ -101,16 +131,21 @@ GateResult Gate(const Report& baseline, const Report& current,
                 " gained, p = " + Fixed(p, 3),
             "not p < " + Fixed(rules.mcnemar_alpha, 3), !significant_drop);
     }
-    if (rules.spl_drop >= 0.0) {
-      const double floor = was.spl - rules.spl_drop;
-      check("SPL", Fixed(was.spl, 3), Fixed(now.spl, 3),
-            ">= " + Fixed(floor, 3), now.spl >= floor - 1e-12);
-    }
-    if (rules.collisions_increase >= 0) {
-      const int ceiling = was.collisions + rules.collisions_increase;
-      check("collisions", std::to_string(was.collisions),
-            std::to_string(now.collisions), "<= " + std::to_string(ceiling),
-            now.collisions <= ceiling);
+    std::vector<std::pair<std::string, double>> limits = {
+        {"spl", rules.spl_drop}, {"collisions", rules.collisions_increase}};
+    limits.insert(limits.end(), rules.metric_limits.begin(),
+                  rules.metric_limits.end());
+    for (const auto& [key, limit] : limits) {
+      const MetricDef* m = FindMetric(key);
+      if (limit < 0.0 || m == nullptr || !was.HasMetric(key) ||
+          !now.HasMetric(key)) {
+        continue;
+      }
+      // The two rules older rules files name keep their names.
+      const std::string rule =
+          key == "spl" ? "SPL" : (key == "collisions" ? "collisions" : key);
+      result.checks.push_back(CheckMetric(*m, rule, limit, was, now));
+      result.passed = result.passed && result.checks.back().passed;
     }
     if (rules.compute_p95_ratio >= 0.0) {
       // A report from before CPU times were kept has none: use wall time.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct GateRules {
   // "cpu": the planner call's thread CPU time, which a busy machine does not
   // inflate (the default, for CI runners); "wall": the steady clock.
   std::string compute_clock = "cpu";
+  // Any other summarised metric (report/metrics.h) by its summary key: how
+  // much it may worsen, in its own unit, in the direction the metric table
+  // calls worse (`"metrics": {"near_miss_s": 0.5}` in a rules file).
+  std::map<std::string, double> metric_limits;
 };
 
 // Throws InputError naming the file and key (unknown keys included).

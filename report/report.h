@@ -1,6 +1,8 @@
 #pragma once
 
+#include <map>
 #include <optional>
+#include <string_view>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,8 +15,7 @@ namespace povbench {
 
 inline constexpr const char* kReportSchema = "povbench.report/1";
 
-// Per (scenario, planner) statistics (DESIGN.md section 8). Scenario "all"
-// pools every scenario.
+// Per (scenario, planner) statistics. Scenario "all" pools every scenario.
 struct SummaryRow {
   std::string scenario;
   std::string planner;
@@ -22,21 +23,13 @@ struct SummaryRow {
   int successes = 0;
   double success_rate = 0.0;
   std::pair<double, double> success_ci95{0.0, 1.0};  // Wilson.
-  double spl = 0.0;                                  // Mean over episodes.
-  // Mean BARN score over the episodes that have one (scenarios with the
-  // `barn` extension); absent when none has.
-  std::optional<double> barn_score;
-  // Over the pairs every planner of the report completed ("common
-  // successes"), so path lengths compare like with like.
+  // Pairs every planner of the report completed ("common successes"): the
+  // metrics pooled over them compare like with like.
   int n_common = 0;
-  double path_length_common_m = 0.0;
-  double optimal_length_common_m = 0.0;
-  double time_to_goal_s = 0.0;  // Mean over this planner's successes.
-  int collisions = 0;           // Episodes that ended in a collision.
   std::vector<std::pair<std::string, int>> outcomes;  // Counts by outcome.
-  double nonnavigable_m = 0.0;                        // Mean per episode.
-  double min_clearance_m = 0.0;  // Mean of episodes' minima (finite ones).
-  double jerk_rms = 0.0;         // Mean.
+  // Each summarised metric (report/metrics.h) by its summary key; absent
+  // when no episode had a value (a BARN score outside BARN, say).
+  std::map<std::string, double, std::less<>> metrics;
   double compute_mean_ms = 0.0;  // Pooled over every action.
   double compute_p50_ms = 0.0;
   double compute_p95_ms = 0.0;
@@ -45,6 +38,10 @@ struct SummaryRow {
   // not grow when the machine is busy with other work, so CI gates on it.
   double compute_cpu_p50_ms = 0.0;
   double compute_cpu_p95_ms = 0.0;
+
+  // The metric of summary key `key`, or 0 when absent.
+  double Metric(std::string_view key) const;
+  bool HasMetric(std::string_view key) const { return metrics.count(key) > 0; }
 };
 
 // Paired tests between two planners on the same pairs of a scenario.

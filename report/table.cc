@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/fixed_text.h"
+#include "report/metrics.h"
 #include "common/input_error.h"
 
 namespace povbench {
@@ -161,29 +162,83 @@ bool HasTerrain(const Report& report) {
   return false;
 }
 
+// A column of the long table: a metric (nullptr for the compute column).
+struct MetricColumn {
+  const MetricDef* metric;
+};
+
+bool Shown(const MetricDef& m, const Report& report) {
+  switch (m.column) {
+    case Column::kCore:
+      return true;
+    case Column::kWithTerrain:
+      return HasTerrain(report);
+    case Column::kWhenPresent:
+      return std::any_of(
+          report.summary.begin(), report.summary.end(),
+          [&](const SummaryRow& s) { return s.HasMetric(m.summary_key); });
+    case Column::kNone:
+      return false;
+  }
+  return false;
+}
+
+// The columns after n and success: the core metrics, the compute column,
+// then the optional metrics this report has.
+std::vector<MetricColumn> Columns(const Report& report) {
+  std::vector<MetricColumn> columns;
+  for (const MetricDef& m : EpisodeMetrics()) {
+    if (m.column == Column::kCore) {
+      columns.push_back({&m});
+    }
+  }
+  columns.push_back({nullptr});
+  for (const MetricDef& m : EpisodeMetrics()) {
+    if (m.column != Column::kCore && Shown(m, report)) {
+      columns.push_back({&m});
+    }
+  }
+  return columns;
+}
+
+// Whether a row has a value to show (and to compare) for the metric.
+bool HasValue(const MetricDef& m, const SummaryRow& s) {
+  switch (m.pool) {
+    case Pool::kMeanOverSuccess:
+      return s.successes > 0;
+    case Pool::kMeanOverCommon:
+      return s.n_common > 0;
+    default:
+      return s.HasMetric(m.summary_key);
+  }
+}
+
+Cell MetricCell(const MetricDef& m, const SummaryRow& s) {
+  if (!HasValue(m, s)) {
+    return {"-"};
+  }
+  const double value = s.Metric(m.summary_key);
+  std::string text = m.decimals == 0 ? std::to_string(std::lround(value))
+                                     : Fixed(value, m.decimals);
+  if (m.pool == Pool::kMeanOverCommon) {
+    text += " (" + std::to_string(s.n_common) + ")";
+  }
+  return {text};
+}
+
 std::string LongTable(const Report& report, TableFormat format) {
-  std::vector<std::string> header = {
-      "Scenario",        "Planner", "n",          "Success [95% CI]",  "SPL",
-      "Path m (common)", "Time s",  "Collisions", "Compute p50/p95 ms"};
-  std::vector<bool> numeric = {false, false, true, true, true,
-                               true,  true,  true, true};
-  // Optional columns, after the fixed ones so their indices stay put.
-  const bool barn =
-      std::any_of(report.summary.begin(), report.summary.end(),
-                  [](const SummaryRow& s) { return s.barn_score.has_value(); });
-  const bool terrain = HasTerrain(report);
-  if (terrain) {
-    header.push_back("Off-nav m");
-    numeric.push_back(true);
+  const std::vector<MetricColumn> columns = Columns(report);
+  std::vector<std::string> header = {"Scenario", "Planner", "n",
+                                     "Success [95% CI]"};
+  for (const MetricColumn& c : columns) {
+    header.emplace_back(c.metric ? c.metric->header : "Compute p50/p95 ms");
   }
-  if (barn) {
-    header.push_back("BARN score");
-    numeric.push_back(true);
-  }
+  std::vector<bool> numeric(header.size(), true);
+  numeric[0] = numeric[1] = false;
   std::vector<Row> rows;
-  std::vector<double> success, spl, path, time, collisions, compute, offnav,
-      barn_score;
-  std::vector<bool> has_path, has_time, has_barn, all;
+  // Per column: each row's value and whether it has one, for MarkBest.
+  std::vector<std::vector<double>> values(header.size());
+  std::vector<std::vector<bool>> valid(header.size());
   std::vector<size_t> starts;
   std::string scenario;
   for (const SummaryRow& s : report.summary) {
@@ -191,52 +246,33 @@ std::string LongTable(const Report& report, TableFormat format) {
       starts.push_back(rows.size());
       scenario = s.scenario;
     }
-    rows.push_back(
-        {{s.scenario},
-         {s.planner},
-         {std::to_string(s.n)},
-         {Fixed(s.success_rate, 2) + " [" + Fixed(s.success_ci95.first, 2) +
-          ", " + Fixed(s.success_ci95.second, 2) + "]"},
-         {Fixed(s.spl, 3)},
-         {s.n_common > 0 ? Fixed(s.path_length_common_m, 2) + " (" +
-                               std::to_string(s.n_common) + ")"
-                         : "-"},
-         {s.successes > 0 ? Fixed(s.time_to_goal_s, 1) : "-"},
-         {std::to_string(s.collisions)},
-         {Fixed(s.compute_p50_ms, 3) + " / " + Fixed(s.compute_p95_ms, 3)}});
-    if (terrain) {
-      rows.back().push_back({Fixed(s.nonnavigable_m, 2)});
+    Row row = {{s.scenario},
+               {s.planner},
+               {std::to_string(s.n)},
+               {Fixed(s.success_rate, 2) + " [" +
+                Fixed(s.success_ci95.first, 2) + ", " +
+                Fixed(s.success_ci95.second, 2) + "]"}};
+    values[3].push_back(s.success_rate);
+    valid[3].push_back(true);
+    for (size_t k = 0; k < columns.size(); ++k) {
+      const MetricDef* m = columns[k].metric;
+      row.push_back(m ? MetricCell(*m, s)
+                      : Cell{Fixed(s.compute_p50_ms, 3) + " / " +
+                             Fixed(s.compute_p95_ms, 3)});
+      values[4 + k].push_back(m ? s.Metric(m->summary_key) : s.compute_p50_ms);
+      valid[4 + k].push_back(m ? HasValue(*m, s) : true);
     }
-    if (barn) {
-      rows.back().push_back({s.barn_score ? Fixed(*s.barn_score, 3) : "-"});
-    }
-    success.push_back(s.success_rate);
-    spl.push_back(s.spl);
-    path.push_back(s.path_length_common_m);
-    time.push_back(s.time_to_goal_s);
-    collisions.push_back(s.collisions);
-    compute.push_back(s.compute_p50_ms);
-    offnav.push_back(s.nonnavigable_m);
-    barn_score.push_back(s.barn_score.value_or(0.0));
-    has_barn.push_back(s.barn_score.has_value());
-    has_path.push_back(s.n_common > 0);
-    has_time.push_back(s.successes > 0);
-    all.push_back(true);
+    rows.push_back(std::move(row));
   }
   starts.push_back(rows.size());
   for (size_t g = 0; g + 1 < starts.size(); ++g) {
-    const size_t b = starts[g], e = starts[g + 1];
-    MarkBest(&rows, success, b, e, 3, true, all);
-    MarkBest(&rows, spl, b, e, 4, true, all);
-    MarkBest(&rows, path, b, e, 5, false, has_path);
-    MarkBest(&rows, time, b, e, 6, false, has_time);
-    MarkBest(&rows, collisions, b, e, 7, false, all);
-    MarkBest(&rows, compute, b, e, 8, false, all);
-    if (terrain) {
-      MarkBest(&rows, offnav, b, e, 9, false, all);
-    }
-    if (barn) {
-      MarkBest(&rows, barn_score, b, e, terrain ? 10 : 9, true, has_barn);
+    MarkBest(&rows, values[3], starts[g], starts[g + 1], 3, true, valid[3]);
+    for (size_t k = 0; k < columns.size(); ++k) {
+      const MetricDef* m = columns[k].metric;
+      if (m == nullptr || m->better != Better::kNone) {
+        MarkBest(&rows, values[4 + k], starts[g], starts[g + 1], 4 + k,
+                 m != nullptr && m->better == Better::kHigher, valid[4 + k]);
+      }
     }
   }
   starts.pop_back();
@@ -282,9 +318,9 @@ std::string WideTable(const Report& report, TableFormat format) {
       const SummaryRow& s = *it->second;
       row.push_back(
           {Fixed(s.success_rate, 2) + " (" + std::to_string(s.n) + ")"});
-      row.push_back({Fixed(s.spl, 3)});
+      row.push_back({Fixed(s.Metric("spl"), 3)});
       values[1 + 2 * k].push_back(s.success_rate);
-      values[2 + 2 * k].push_back(s.spl);
+      values[2 + 2 * k].push_back(s.Metric("spl"));
       valid[1 + 2 * k].push_back(true);
       valid[2 + 2 * k].push_back(true);
     }

@@ -42,12 +42,12 @@ TEST(Table, NumbersByHand) {
   EXPECT_EQ(b.successes, 3);
   // Pairs both completed: 0 and 3. a: (10 + 11) / 2, b: (11 + 12) / 2.
   EXPECT_EQ(a.n_common, 2);
-  EXPECT_DOUBLE_EQ(a.path_length_common_m, 10.5);
-  EXPECT_DOUBLE_EQ(b.path_length_common_m, 11.5);
+  EXPECT_DOUBLE_EQ(a.Metric("path_length_common_m"), 10.5);
+  EXPECT_DOUBLE_EQ(b.Metric("path_length_common_m"), 11.5);
   // SPL: (9.5/10 + 11/12 + 0 + 10.5/11) / 4.
-  EXPECT_NEAR(a.spl, (9.5 / 10 + 11.0 / 12 + 10.5 / 11) / 4, 1e-12);
-  EXPECT_DOUBLE_EQ(a.time_to_goal_s, (12.0 + 14.0 + 13.0) / 3);
-  EXPECT_EQ(a.collisions, 1);
+  EXPECT_NEAR(a.Metric("spl"), (9.5 / 10 + 11.0 / 12 + 10.5 / 11) / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(a.Metric("time_to_goal_s"), (12.0 + 14.0 + 13.0) / 3);
+  EXPECT_EQ(a.Metric("collisions"), 1);
   ASSERT_EQ(report.comparisons.size(), 1u);
   const Comparison& c = report.comparisons[0];
   EXPECT_EQ(c.a_only, 1);  // Pair 1.
@@ -82,10 +82,10 @@ TEST(Table, OffNavigableAndBarnColumnsWhenTheReportHasThem) {
   for (EpisodeResult& e : report.episodes) {
     if (e.planner == "a") {
       e.nonnavigable_m = off_a[e.pair];
-      e.extra["barn_score"] = barn_a[e.pair];
+      e.barn_score = barn_a[e.pair];
     } else {
       e.nonnavigable_m = e.pair == 1 ? 1.0 : 0.0;
-      e.extra["barn_score"] = 0.1;
+      e.barn_score = 0.1;
     }
   }
   report.context["scenarios"]["s1"]["regions"] = nlohmann::json::array(

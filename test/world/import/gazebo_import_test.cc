@@ -446,8 +446,8 @@ TEST(Barn, EpisodesAndSummaryCarryTheScore) {
   const Scenario s = testing::ScenarioFromJson(j.dump());
   const EpisodeResult e = testing::RunTestEpisode(s, Eigen::Vector3d(2, 5, 0),
                                                   Eigen::Vector2d(8, 5), "dwa");
-  ASSERT_TRUE(e.extra.contains("barn_score"));
-  EXPECT_DOUBLE_EQ(e.extra["barn_score"].get<double>(),
+  ASSERT_TRUE(e.barn_score.has_value());
+  EXPECT_DOUBLE_EQ(*e.barn_score,
                    BarnScore(6.0, e.success(), e.time_s));
 
   Report report;
@@ -456,7 +456,7 @@ TEST(Barn, EpisodesAndSummaryCarryTheScore) {
     r.scenario = "barn_0";
     r.pair = pair;
     r.planner = "p";
-    r.extra["barn_score"] = pair == 0 ? 0.5 : 0.25;
+    r.barn_score = pair == 0 ? 0.5 : 0.25;
     report.episodes.push_back(r);
   }
   EpisodeResult plain;

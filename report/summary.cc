@@ -1,0 +1,246 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
+
+#include "report/metrics.h"
+#include "report/report.h"
+#include "report/stats.h"
+
+namespace povbench {
+
+namespace {
+
+// First-seen order of names, seeded from context.order when present.
+std::vector<std::string> Order(const Report& report, const char* field,
+                               const std::string EpisodeResult::*member) {
+  std::vector<std::string> order;
+  std::set<std::string> seen;
+  if (report.context.contains("order") &&
+      report.context["order"].contains(field)) {
+    for (const auto& name : report.context["order"][field]) {
+      if (name.is_string() && seen.insert(name.get<std::string>()).second) {
+        order.push_back(name.get<std::string>());
+      }
+    }
+  }
+  for (const EpisodeResult& e : report.episodes) {
+    if (seen.insert(e.*member).second) {
+      order.push_back(e.*member);
+    }
+  }
+  return order;
+}
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) {
+    return 0.0;
+  }
+  double s = 0.0;
+  for (double x : v) {
+    s += x;
+  }
+  return s / v.size();
+}
+
+// One metric pooled over a row's episodes, or nullopt when no episode has
+// a value to pool.
+std::optional<double> Pooled(const MetricDef& m,
+                             const std::vector<const EpisodeResult*>& episodes,
+                             const std::set<std::string>& common_pairs) {
+  std::vector<double> values;
+  bool any = false;
+  for (const EpisodeResult* e : episodes) {
+    const std::optional<double> v = MetricValue(m, *e);
+    if (!v || !std::isfinite(*v)) {
+      continue;  // No value, or no obstacle at all (clearance).
+    }
+    any = true;
+    if ((m.pool == Pool::kMeanOverSuccess && !e->success()) ||
+        (m.pool == Pool::kMeanOverCommon && !common_pairs.count(PairKey(*e)))) {
+      continue;
+    }
+    values.push_back(m.pool == Pool::kCountCollided
+                         ? (e->outcome == Outcome::kCollision ? 1.0 : 0.0)
+                         : *v);
+  }
+  if (!any) {
+    return std::nullopt;
+  }
+  if (m.pool == Pool::kCountCollided) {
+    return std::accumulate(values.begin(), values.end(), 0.0);
+  }
+  return Mean(values);
+}
+
+void PoolCompute(const std::vector<const EpisodeResult*>& episodes,
+                 SummaryRow* row) {
+  TimeHistogram pooled;
+  TimeHistogram pooled_cpu;
+  double compute_sum = 0.0;
+  int actions = 0;
+  for (const EpisodeResult* e : episodes) {
+    pooled.Merge(e->compute_hist);
+    pooled_cpu.Merge(e->compute_cpu_hist);
+    compute_sum += e->compute_ms.mean * e->compute_ms.n;
+    actions += e->compute_ms.n;
+    row->compute_max_ms = std::max(row->compute_max_ms, e->compute_ms.max);
+  }
+  row->compute_mean_ms = actions > 0 ? compute_sum / actions : 0.0;
+  row->compute_p50_ms = pooled.Quantile(0.5);
+  row->compute_p95_ms = pooled.Quantile(0.95);
+  row->compute_cpu_p50_ms = pooled_cpu.Quantile(0.5);
+  row->compute_cpu_p95_ms = pooled_cpu.Quantile(0.95);
+}
+
+SummaryRow SummarizeRow(const std::string& scenario, const std::string& planner,
+                        const std::vector<const EpisodeResult*>& episodes,
+                        const std::set<std::string>& common_pairs) {
+  SummaryRow row;
+  row.scenario = scenario;
+  row.planner = planner;
+  row.n = static_cast<int>(episodes.size());
+  std::map<std::string, int> outcomes;
+  for (const EpisodeResult* e : episodes) {
+    ++outcomes[OutcomeName(e->outcome)];
+    row.successes += e->success();
+    row.n_common += common_pairs.count(PairKey(*e)) > 0;
+  }
+  row.success_rate =
+      row.n > 0 ? static_cast<double>(row.successes) / row.n : 0.0;
+  row.success_ci95 = WilsonInterval(row.successes, row.n);
+  for (const MetricDef& m : EpisodeMetrics()) {
+    if (m.pool == Pool::kNone) {
+      continue;
+    }
+    const std::optional<double> value = Pooled(m, episodes, common_pairs);
+    // Rows always carry the summaries older readers expect; metrics that
+    // not every episode has (BARN score, near-miss time) only when present.
+    if (value || m.column != Column::kWhenPresent) {
+      row.metrics[std::string(m.summary_key)] = value.value_or(0.0);
+    }
+  }
+  PoolCompute(episodes, &row);
+  for (const auto& [name, count] : outcomes) {
+    row.outcomes.emplace_back(name, count);
+  }
+  return row;
+}
+
+Comparison Compare(const std::string& scenario, const std::string& a,
+                   const std::string& b,
+                   const std::map<std::string, const EpisodeResult*>& of_a,
+                   const std::map<std::string, const EpisodeResult*>& of_b) {
+  Comparison c;
+  c.scenario = scenario;
+  c.a = a;
+  c.b = b;
+  std::vector<double> differences;
+  for (const auto& [pair, ea] : of_a) {
+    const auto it = of_b.find(pair);
+    if (it == of_b.end()) {
+      continue;
+    }
+    const EpisodeResult* eb = it->second;
+    ++c.n_pairs;
+    if (ea->success() && eb->success()) {
+      ++c.both;
+      differences.push_back(ea->path_length_m - eb->path_length_m);
+    } else if (ea->success()) {
+      ++c.a_only;
+    } else if (eb->success()) {
+      ++c.b_only;
+    }
+  }
+  c.mcnemar_p = McNemarExactP(c.a_only, c.b_only);
+  c.n_common = static_cast<int>(differences.size());
+  c.path_median_diff_m = Quantile(differences, 0.5);
+  c.wilcoxon_p = WilcoxonSignedRank(differences).p;
+  return c;
+}
+
+}  // namespace
+
+void Summarize(Report* report) {
+  const std::vector<std::string> scenarios =
+      Order(*report, "scenarios", &EpisodeResult::scenario);
+  const std::vector<std::string> planners =
+      Order(*report, "planners", &EpisodeResult::planner);
+  auto rank = [](const std::vector<std::string>& order, const std::string& x) {
+    return std::find(order.begin(), order.end(), x) - order.begin();
+  };
+  std::stable_sort(
+      report->episodes.begin(), report->episodes.end(),
+      [&](const EpisodeResult& x, const EpisodeResult& y) {
+        const auto kx = std::make_tuple(rank(scenarios, x.scenario), x.pair,
+                                        rank(planners, x.planner));
+        const auto ky = std::make_tuple(rank(scenarios, y.scenario), y.pair,
+                                        rank(planners, y.planner));
+        return kx < ky;
+      });
+  // Episodes by (scenario or "all") -> planner -> pair key.
+  std::map<std::string,
+           std::map<std::string, std::map<std::string, const EpisodeResult*>>>
+      by;
+  for (const EpisodeResult& e : report->episodes) {
+    const std::string pair = PairKey(e);
+    by[e.scenario][e.planner][pair] = &e;
+    by["all"][e.planner][pair] = &e;
+  }
+  std::vector<std::string> groups = scenarios;
+  if (scenarios.size() > 1) {
+    groups.push_back("all");
+  }
+  report->summary.clear();
+  report->comparisons.clear();
+  for (const std::string& scenario : groups) {
+    auto& per_planner = by[scenario];
+    // Pairs every planner present completed.
+    std::set<std::string> common;
+    bool first = true;
+    for (const std::string& planner : planners) {
+      if (!per_planner.count(planner)) {
+        continue;
+      }
+      std::set<std::string> done;
+      for (const auto& [pair, e] : per_planner[planner]) {
+        if (e->success()) {
+          done.insert(pair);
+        }
+      }
+      if (first) {
+        common = done;
+        first = false;
+      } else {
+        std::set<std::string> both;
+        std::set_intersection(common.begin(), common.end(), done.begin(),
+                              done.end(), std::inserter(both, both.begin()));
+        common = both;
+      }
+    }
+    for (const std::string& planner : planners) {
+      if (!per_planner.count(planner)) {
+        continue;
+      }
+      std::vector<const EpisodeResult*> episodes;
+      for (const auto& [pair, e] : per_planner[planner]) {
+        episodes.push_back(e);
+      }
+      report->summary.push_back(
+          SummarizeRow(scenario, planner, episodes, common));
+    }
+    for (size_t i = 0; i < planners.size(); ++i) {
+      for (size_t j = i + 1; j < planners.size(); ++j) {
+        if (per_planner.count(planners[i]) && per_planner.count(planners[j])) {
+          report->comparisons.push_back(
+              Compare(scenario, planners[i], planners[j],
+                      per_planner[planners[i]], per_planner[planners[j]]));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace povbench
