@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/random.h"
+#include "world/scenario/semantic_classes.h"
 #include "povbench/build_info.h"
 #include "world/sensors/sensor_specs.h"
 #include <unistd.h>
@@ -46,6 +47,16 @@ std::string UtcNow() {
   std::ostringstream out;
   out << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
   return out.str();
+}
+
+// The semantic classes' colours, so that plots draw maps in the colours of
+// the renders without a second table of their own.
+nlohmann::json ClassColours() {
+  nlohmann::json out = nlohmann::json::object();
+  for (const SemanticClass& c : SemanticClasses()) {
+    out[std::string(c.name)] = {c.rgb[0], c.rgb[1], c.rgb[2]};
+  }
+  return out;
 }
 
 }  // namespace
@@ -118,6 +129,7 @@ nlohmann::json BuildContext(const Suite& suite, const std::string& command) {
           {"command", command},
           {"run_fingerprint", Fingerprint(echo)},
           {"order", order},
+          {"classes", ClassColours()},
           {"suite", echo}};
 }
 

@@ -31,16 +31,29 @@ from matplotlib.patches import Circle, Polygon  # noqa: E402
 # muted colours for the ninth variant on.
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9",
            "#F0E442", "#000000", "#999999", "#882255", "#44AA99", "#332288"]
-CLASS_COLOURS = {
-    "tree": "#643c19", "rock": "#554b6e", "wall": "#c82828", "pole": "#7a6a10",
-    "person": "#f01eb4", "cart": "#ff8c00", "car": "#1e28c8", "building": "#be503c",
-    "bush": "#1e6e3c", "fence": "#78005a",
-}
-TERRAIN_COLOURS = {
-    "grass": "#d9ead0", "road": "#c8c8c8", "snow": "#f4f6fb", "mulch": "#d7c0a8",
-    "dirt": "#e0cdb8", "trail": "#ede1cd", "gravel": "#ddd7d2", "sand": "#f2e8cd",
-    "floor": "#ece8e0", "water": "#a6c2ee",
-}
+GREY = (0.55, 0.55, 0.55)
+
+
+def class_colour(report, name, ground=False):
+    """A class's colour from the report's context.classes (the C++ table of
+    semantic classes); ground classes are drawn lighter, as in the renders'
+    maps. Reports older than context.classes get grey."""
+    rgb = report.get("context", {}).get("classes", {}).get(name)
+    colour = tuple(c / 255 for c in rgb) if rgb else GREY
+    if ground:
+        colour = tuple(0.35 * c + 0.65 for c in colour)
+    return colour
+
+
+def metric_label(report, key, fallback):
+    """An axis label from the report's metric table: its doc's first words
+    are too long, so the key's name with the unit, e.g. "path length (m)"."""
+    for m in report.get("metrics", []):
+        if m.get("key") == key:
+            name = key.rsplit("_", 1)[0] if m.get("unit") else key
+            name = name.replace("_", " ")
+            return f"{name} ({m['unit']})" if m.get("unit") else name
+    return fallback
 
 
 def style():
@@ -160,7 +173,7 @@ def path_length(report, out, scenario):
     ax.set_yticks(range(len(tasks)))
     ax.set_yticklabels([f"task {t}" for t in tasks])
     ax.invert_yaxis()
-    ax.set_xlabel("path length (m)")
+    ax.set_xlabel(metric_label(report, "path_length_m", "path length (m)"))
     ax.set_title(f"Path length per navigation task, {scenario} (pairs all completed)")
     ax.legend(loc="lower left", bbox_to_anchor=(0, 1.02 + 0.6 / len(tasks)),
               ncol=min(len(planners) + 1, 4), frameon=False)
@@ -212,13 +225,13 @@ def trajectories(report, out, scenario):
     fig.subplots_adjust(wspace=0.35)
     for i, p in enumerate(planners):
         ax = axes[0][i]
-        ax.add_patch(plt.Rectangle((0, 0), sx, sy, color=TERRAIN_COLOURS.get(
-            geometry.get("ground", "grass"), "#eeeeee"), zorder=0))
+        ax.add_patch(plt.Rectangle((0, 0), sx, sy, color=class_colour(
+            report, geometry.get("ground", "grass"), ground=True), zorder=0))
         for r in geometry.get("regions", []):
-            ax.add_patch(Polygon(r["polygon"], color=TERRAIN_COLOURS.get(r["class"], "#dddddd"),
+            ax.add_patch(Polygon(r["polygon"], color=class_colour(report, r["class"], ground=True),
                                  zorder=0.5))
         for o in geometry["obstacles"]:
-            c = CLASS_COLOURS.get(o["class"], "#444444")
+            c = class_colour(report, o["class"])
             if o["shape"] == "circle":
                 ax.add_patch(Circle(o["center"], o["radius"], color=c, lw=0, zorder=1))
             else:
