@@ -1,4 +1,4 @@
-// The povbench command line (DESIGN.md section 10). Exit status: 0 done,
+// The povbench command line (README.md, app/commands.h). Exit status: 0 done,
 // 1 a gate failed, 2 bad input or usage (one line naming the file, the
 // place and the problem), 3 an internal error.
 #include <exception>

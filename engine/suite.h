@@ -29,7 +29,7 @@ struct SuiteScenario {
   nlohmann::json document;  // The scenario file with the overrides applied.
 };
 
-// A suite (`povbench.suite/1`, DESIGN.md section 4): scenarios, planner
+// A suite (`povbench.suite/1`, docs/formats.md): scenarios, planner
 // variants and run options. Built also from bare scenario files, which run
 // every registered planner with its defaults.
 struct Suite {

@@ -9,7 +9,7 @@
 
 namespace povbench {
 
-// How an episode ended (DESIGN.md section 8).
+// How an episode ended (docs/formats.md, episodes).
 enum class Outcome { kSuccess, kCollision, kTimeout, kStuck, kPlannerError };
 
 const char* OutcomeName(Outcome outcome);

@@ -13,7 +13,7 @@ enum class TableFormat { kMarkdown, kCsv, kLatex };
 // sweeps with many variants).
 enum class TableLayout { kLong, kWide };
 
-// The comparison tables of a report (DESIGN.md section 8): per scenario
+// The comparison tables of a report (docs/formats.md): per scenario
 // and planner, n, success rate with its Wilson 95 % interval, SPL, path
 // length over the pairs every planner completed, time to goal, collisions
 // and compute p50 / p95 per action, the best value of each column within a

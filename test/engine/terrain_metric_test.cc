@@ -1,4 +1,4 @@
-// The terrain metric `nonnavigable_m` (DESIGN.md section 8: metres driven on
+// The terrain metric `nonnavigable_m` (docs/formats.md: metres driven on
 // non-navigable terrain) on hand-made episodes.
 //
 // RunEpisode adds a physics step's length to nonnavigable_m when the body
