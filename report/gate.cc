@@ -95,6 +95,66 @@ std::pair<int, int> PairedChange(const Report& baseline, const Report& current,
 
 }  // namespace
 
+namespace {
+
+// The checks of one (scenario, planner) row present in both reports, in
+// the order they print: success rate, paired drop, metrics, compute.
+std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
+                                const SummaryRow& was, const SummaryRow& now,
+                                const GateRules& rules) {
+  std::vector<GateCheck> checks;
+  auto check = [&](const std::string& rule, std::string b, std::string c,
+                   std::string limit, bool ok) {
+    checks.push_back({now.scenario, now.planner, rule, std::move(b),
+                      std::move(c), std::move(limit), ok});
+  };
+  if (rules.success_drop >= 0.0) {
+    const double floor = was.success_rate - rules.success_drop;
+    check("success rate", Fixed(was.success_rate, 3),
+          Fixed(now.success_rate, 3), ">= " + Fixed(floor, 3),
+          now.success_rate >= floor - 1e-12);
+  }
+  if (rules.mcnemar_alpha >= 0.0) {
+    const auto [lost, gained] =
+        PairedChange(baseline, current, now.scenario, now.planner);
+    const double p = McNemarExactP(lost, gained);
+    const bool significant_drop = lost > gained && p < rules.mcnemar_alpha;
+    check("paired drop (McNemar)", "-",
+          std::to_string(lost) + " lost / " + std::to_string(gained) +
+              " gained, p = " + Fixed(p, 3),
+          "not p < " + Fixed(rules.mcnemar_alpha, 3), !significant_drop);
+  }
+  std::vector<std::pair<std::string, double>> limits = {
+      {"spl", rules.spl_drop}, {"collisions", rules.collisions_increase}};
+  limits.insert(limits.end(), rules.metric_limits.begin(),
+                rules.metric_limits.end());
+  for (const auto& [key, limit] : limits) {
+    const MetricDef* m = FindMetric(key);
+    if (limit >= 0.0 && m != nullptr && was.HasMetric(key) &&
+        now.HasMetric(key)) {
+      // The two rules older rules files name keep their names.
+      const std::string rule =
+          key == "spl" ? "SPL" : (key == "collisions" ? "collisions" : key);
+      checks.push_back(CheckMetric(*m, rule, limit, was, now));
+    }
+  }
+  if (rules.compute_p95_ratio >= 0.0) {
+    // A report from before CPU times were kept has none: use wall time.
+    const bool cpu = rules.compute_clock == "cpu" &&
+                     was.compute_cpu_p95_ms > 0.0 &&
+                     now.compute_cpu_p95_ms > 0.0;
+    const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
+    const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
+    const double ceiling =
+        rules.compute_p95_ratio * std::max(before, rules.compute_floor_ms);
+    check(cpu ? "compute p95 ms (cpu)" : "compute p95 ms", Fixed(before, 3),
+          Fixed(after, 3), "<= " + Fixed(ceiling, 3), after <= ceiling);
+  }
+  return checks;
+}
+
+}  // namespace
+
 GateResult Gate(const Report& baseline, const Report& current,
                 const GateRules& rules, const std::string& report_file) {
   std::map<std::pair<std::string, std::string>, const SummaryRow*> base;
@@ -107,57 +167,10 @@ GateResult Gate(const Report& baseline, const Report& current,
     if (it == base.end()) {
       continue;
     }
-    const SummaryRow& was = *it->second;
     ++result.compared_rows;
-    auto check = [&](const std::string& rule, std::string b, std::string c,
-                     std::string limit, bool ok) {
-      result.checks.push_back({now.scenario, now.planner, rule, std::move(b),
-                               std::move(c), std::move(limit), ok});
-      result.passed = result.passed && ok;
-    };
-    if (rules.success_drop >= 0.0) {
-      const double floor = was.success_rate - rules.success_drop;
-      check("success rate", Fixed(was.success_rate, 3),
-            Fixed(now.success_rate, 3), ">= " + Fixed(floor, 3),
-            now.success_rate >= floor - 1e-12);
-    }
-    if (rules.mcnemar_alpha >= 0.0) {
-      const auto [lost, gained] =
-          PairedChange(baseline, current, now.scenario, now.planner);
-      const double p = McNemarExactP(lost, gained);
-      const bool significant_drop = lost > gained && p < rules.mcnemar_alpha;
-      check("paired drop (McNemar)", "-",
-            std::to_string(lost) + " lost / " + std::to_string(gained) +
-                " gained, p = " + Fixed(p, 3),
-            "not p < " + Fixed(rules.mcnemar_alpha, 3), !significant_drop);
-    }
-    std::vector<std::pair<std::string, double>> limits = {
-        {"spl", rules.spl_drop}, {"collisions", rules.collisions_increase}};
-    limits.insert(limits.end(), rules.metric_limits.begin(),
-                  rules.metric_limits.end());
-    for (const auto& [key, limit] : limits) {
-      const MetricDef* m = FindMetric(key);
-      if (limit < 0.0 || m == nullptr || !was.HasMetric(key) ||
-          !now.HasMetric(key)) {
-        continue;
-      }
-      // The two rules older rules files name keep their names.
-      const std::string rule =
-          key == "spl" ? "SPL" : (key == "collisions" ? "collisions" : key);
-      result.checks.push_back(CheckMetric(*m, rule, limit, was, now));
-      result.passed = result.passed && result.checks.back().passed;
-    }
-    if (rules.compute_p95_ratio >= 0.0) {
-      // A report from before CPU times were kept has none: use wall time.
-      const bool cpu = rules.compute_clock == "cpu" &&
-                       was.compute_cpu_p95_ms > 0.0 &&
-                       now.compute_cpu_p95_ms > 0.0;
-      const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
-      const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
-      const double ceiling =
-          rules.compute_p95_ratio * std::max(before, rules.compute_floor_ms);
-      check(cpu ? "compute p95 ms (cpu)" : "compute p95 ms", Fixed(before, 3),
-            Fixed(after, 3), "<= " + Fixed(ceiling, 3), after <= ceiling);
+    for (GateCheck& c : CheckRow(baseline, current, *it->second, now, rules)) {
+      result.passed = result.passed && c.passed;
+      result.checks.push_back(std::move(c));
     }
   }
   if (result.compared_rows == 0) {

@@ -34,26 +34,19 @@ double McNemarExactP(int b, int c) {
   return std::min(1.0, 2.0 * tail);
 }
 
-WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
-  std::vector<double> d;
-  for (double x : differences) {
-    if (x != 0.0) {
-      d.push_back(x);
-    }
-  }
-  WilcoxonResult r;
-  r.n = static_cast<int>(d.size());
-  if (r.n == 0) {
-    return r;
-  }
+namespace {
+
+// Average ranks of |d| (ties share the mean of their ranks); `tie_term`
+// receives the sum of t^3 - t over tie groups of size t.
+std::vector<double> AbsoluteRanks(const std::vector<double>& d,
+                                  double* tie_term) {
   std::vector<size_t> order(d.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     return std::abs(d[a]) < std::abs(d[b]);
   });
   std::vector<double> rank(d.size());
-  double tie_term = 0.0;  // Sum of t^3 - t over tie groups.
-  bool ties = false;
+  *tie_term = 0.0;
   for (size_t i = 0; i < order.size();) {
     size_t j = i;
     while (j + 1 < order.size() &&
@@ -66,46 +59,69 @@ WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
     }
     const double t = static_cast<double>(j - i + 1);
     if (t > 1) {
-      ties = true;
-      tie_term += t * t * t - t;
+      *tie_term += t * t * t - t;
     }
     i = j + 1;
   }
+  return rank;
+}
+
+// The exact two-sided p of W+ without ties: the share of the 2^n sign
+// assignments of ranks {1..n} whose sum is as extreme.
+double ExactWilcoxonP(int n, double w_plus) {
+  const double total = n * (n + 1) / 2.0;
+  const int max_sum = n * (n + 1) / 2;
+  std::vector<double> count(max_sum + 1, 0.0);
+  count[0] = 1.0;
+  for (int rk = 1; rk <= n; ++rk) {
+    for (int s = max_sum; s >= rk; --s) {
+      count[s] += count[s - rk];
+    }
+  }
+  const double all = std::pow(2.0, n);
+  const int w = static_cast<int>(std::lround(std::min(w_plus, total - w_plus)));
+  double tail = 0.0;
+  for (int s = 0; s <= w; ++s) {
+    tail += count[s];
+  }
+  return std::min(1.0, 2.0 * tail / all);
+}
+
+}  // namespace
+
+WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences) {
+  std::vector<double> d;
+  for (double x : differences) {
+    if (x != 0.0) {
+      d.push_back(x);
+    }
+  }
+  WilcoxonResult r;
+  r.n = static_cast<int>(d.size());
+  if (r.n == 0) {
+    return r;
+  }
+  double tie_term = 0.0;
+  const std::vector<double> rank = AbsoluteRanks(d, &tie_term);
   for (size_t i = 0; i < d.size(); ++i) {
     if (d[i] > 0.0) {
       r.w_plus += rank[i];
     }
   }
   const int n = r.n;
-  const double total = n * (n + 1) / 2.0;
-  if (!ties && n <= 60) {
-    // Exact: the number of subsets of ranks {1..n} with each sum.
-    const int max_sum = n * (n + 1) / 2;
-    std::vector<double> count(max_sum + 1, 0.0);
-    count[0] = 1.0;
-    for (int rk = 1; rk <= n; ++rk) {
-      for (int s = max_sum; s >= rk; --s) {
-        count[s] += count[s - rk];
-      }
-    }
-    const double all = std::pow(2.0, n);
-    const int w =
-        static_cast<int>(std::lround(std::min(r.w_plus, total - r.w_plus)));
-    double tail = 0.0;
-    for (int s = 0; s <= w; ++s) {
-      tail += count[s];
-    }
-    r.p = std::min(1.0, 2.0 * tail / all);
+  if (tie_term == 0.0 && n <= 60) {
+    r.p = ExactWilcoxonP(n, r.w_plus);
     r.exact = true;
     return r;
   }
-  const double mean = total / 2.0;
+  // Normal approximation with the tie correction and continuity.
+  const double mean = n * (n + 1) / 4.0;
   const double variance =
       n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tie_term / 48.0;
   if (variance <= 0.0) {
     return r;
   }
-  const double deviation = std::abs(r.w_plus - mean) - 0.5;  // Continuity.
+  const double deviation = std::abs(r.w_plus - mean) - 0.5;
   const double z = std::max(deviation, 0.0) / std::sqrt(variance);
   r.p = std::min(1.0, std::erfc(z / std::sqrt(2.0)));
   return r;

@@ -163,27 +163,94 @@ Comparison Compare(const std::string& scenario, const std::string& a,
 
 }  // namespace
 
+namespace {
+
+// A group's episodes (a scenario, or "all") by planner, then by pair key.
+using ByPlanner =
+    std::map<std::string, std::map<std::string, const EpisodeResult*>>;
+
+// Episodes in order: scenario and planner in their first-seen order (as
+// context.order gives it), pairs ascending.
+void SortEpisodes(const std::vector<std::string>& scenarios,
+                  const std::vector<std::string>& planners, Report* report) {
+  auto rank = [](const std::vector<std::string>& order, const std::string& x) {
+    return std::find(order.begin(), order.end(), x) - order.begin();
+  };
+  auto key = [&](const EpisodeResult& e) {
+    return std::make_tuple(rank(scenarios, e.scenario), e.pair,
+                           rank(planners, e.planner));
+  };
+  std::stable_sort(report->episodes.begin(), report->episodes.end(),
+                   [&](const EpisodeResult& x, const EpisodeResult& y) {
+                     return key(x) < key(y);
+                   });
+}
+
+// The pairs every planner present completed.
+std::set<std::string> CommonSuccesses(const std::vector<std::string>& planners,
+                                      const ByPlanner& per_planner) {
+  std::set<std::string> common;
+  bool first = true;
+  for (const std::string& planner : planners) {
+    const auto it = per_planner.find(planner);
+    if (it == per_planner.end()) {
+      continue;
+    }
+    std::set<std::string> done;
+    for (const auto& [pair, e] : it->second) {
+      if (e->success()) {
+        done.insert(pair);
+      }
+    }
+    if (first) {
+      common = std::move(done);
+      first = false;
+    } else {
+      std::set<std::string> both;
+      std::set_intersection(common.begin(), common.end(), done.begin(),
+                            done.end(), std::inserter(both, both.begin()));
+      common = std::move(both);
+    }
+  }
+  return common;
+}
+
+void SummarizeGroup(const std::string& group,
+                    const std::vector<std::string>& planners,
+                    const ByPlanner& per_planner, Report* report) {
+  const std::set<std::string> common = CommonSuccesses(planners, per_planner);
+  for (const std::string& planner : planners) {
+    const auto it = per_planner.find(planner);
+    if (it == per_planner.end()) {
+      continue;
+    }
+    std::vector<const EpisodeResult*> episodes;
+    for (const auto& [pair, e] : it->second) {
+      episodes.push_back(e);
+    }
+    report->summary.push_back(SummarizeRow(group, planner, episodes, common));
+  }
+  for (size_t i = 0; i < planners.size(); ++i) {
+    for (size_t j = i + 1; j < planners.size(); ++j) {
+      const auto a = per_planner.find(planners[i]);
+      const auto b = per_planner.find(planners[j]);
+      if (a != per_planner.end() && b != per_planner.end()) {
+        report->comparisons.push_back(
+            Compare(group, planners[i], planners[j], a->second, b->second));
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void Summarize(Report* report) {
   const std::vector<std::string> scenarios =
       Order(*report, "scenarios", &EpisodeResult::scenario);
   const std::vector<std::string> planners =
       Order(*report, "planners", &EpisodeResult::planner);
-  auto rank = [](const std::vector<std::string>& order, const std::string& x) {
-    return std::find(order.begin(), order.end(), x) - order.begin();
-  };
-  std::stable_sort(
-      report->episodes.begin(), report->episodes.end(),
-      [&](const EpisodeResult& x, const EpisodeResult& y) {
-        const auto kx = std::make_tuple(rank(scenarios, x.scenario), x.pair,
-                                        rank(planners, x.planner));
-        const auto ky = std::make_tuple(rank(scenarios, y.scenario), y.pair,
-                                        rank(planners, y.planner));
-        return kx < ky;
-      });
-  // Episodes by (scenario or "all") -> planner -> pair key.
-  std::map<std::string,
-           std::map<std::string, std::map<std::string, const EpisodeResult*>>>
-      by;
+  SortEpisodes(scenarios, planners, report);
+  std::map<std::string, ByPlanner> by;  // Scenario or "all".
   for (const EpisodeResult& e : report->episodes) {
     const std::string pair = PairKey(e);
     by[e.scenario][e.planner][pair] = &e;
@@ -195,51 +262,8 @@ void Summarize(Report* report) {
   }
   report->summary.clear();
   report->comparisons.clear();
-  for (const std::string& scenario : groups) {
-    auto& per_planner = by[scenario];
-    // Pairs every planner present completed.
-    std::set<std::string> common;
-    bool first = true;
-    for (const std::string& planner : planners) {
-      if (!per_planner.count(planner)) {
-        continue;
-      }
-      std::set<std::string> done;
-      for (const auto& [pair, e] : per_planner[planner]) {
-        if (e->success()) {
-          done.insert(pair);
-        }
-      }
-      if (first) {
-        common = done;
-        first = false;
-      } else {
-        std::set<std::string> both;
-        std::set_intersection(common.begin(), common.end(), done.begin(),
-                              done.end(), std::inserter(both, both.begin()));
-        common = both;
-      }
-    }
-    for (const std::string& planner : planners) {
-      if (!per_planner.count(planner)) {
-        continue;
-      }
-      std::vector<const EpisodeResult*> episodes;
-      for (const auto& [pair, e] : per_planner[planner]) {
-        episodes.push_back(e);
-      }
-      report->summary.push_back(
-          SummarizeRow(scenario, planner, episodes, common));
-    }
-    for (size_t i = 0; i < planners.size(); ++i) {
-      for (size_t j = i + 1; j < planners.size(); ++j) {
-        if (per_planner.count(planners[i]) && per_planner.count(planners[j])) {
-          report->comparisons.push_back(
-              Compare(scenario, planners[i], planners[j],
-                      per_planner[planners[i]], per_planner[planners[j]]));
-        }
-      }
-    }
+  for (const std::string& group : groups) {
+    SummarizeGroup(group, planners, by[group], report);
   }
 }
 
