@@ -261,6 +261,50 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
   return 0;
 }
 
+// One frame of a video: the map at time t beside every planner's planning
+// image of that tick, stacked.
+cv::Mat VideoFrame(const Renderer& renderer, const std::vector<Replay>& replays,
+                   size_t t, double dt, double scale) {
+  cv::Mat map = renderer.Map(replays, t * dt, scale);
+  std::vector<cv::Mat> panels;
+  for (const Replay& r : replays) {
+    panels.push_back(cv::imdecode(r.ticks[std::min(t, r.ticks.size() - 1)],
+                                  cv::IMREAD_COLOR));
+  }
+  cv::Mat column;
+  cv::vconcat(panels, column);
+  // Both sides at the same height.
+  const int height = std::max(map.rows, column.rows);
+  cv::Mat frame(height, map.cols + column.cols, CV_8UC3,
+                cv::Scalar(255, 255, 255));
+  map.copyTo(frame(cv::Rect(0, 0, map.cols, map.rows)));
+  column.copyTo(frame(cv::Rect(map.cols, 0, column.cols, column.rows)));
+  return frame;
+}
+
+// Writes the episode video; returns the number of frames.
+size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
+                  double scale, double dt, int fps, const std::string& out) {
+  size_t ticks = 0;
+  for (const Replay& r : replays) {
+    ticks = std::max(ticks, r.ticks.size());
+  }
+  cv::VideoWriter writer;
+  for (size_t t = 0; t < ticks; ++t) {
+    const cv::Mat frame = VideoFrame(renderer, replays, t, dt, scale);
+    if (!writer.isOpened()) {
+      writer.open(out, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+                  frame.size());
+      if (!writer.isOpened()) {
+        throw InputError(out, "", "cannot open the video writer (mp4v)");
+      }
+    }
+    writer.write(frame);
+  }
+  writer.release();
+  return ticks;
+}
+
 }  // namespace
 
 int RunRenderCommand(const std::vector<std::string>& argv) {
@@ -310,38 +354,10 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
   for (const PlannerVariant* v : renderer.Planners(args)) {
     replays.push_back(renderer.Run(*v, true, -1));
   }
-  size_t ticks = 0;
-  for (const Replay& r : replays)
-    ticks = std::max(ticks, r.ticks.size());
   const double dt = 1.0 / renderer.prepared().scenario.robot.control_rate;
-  cv::VideoWriter writer;
-  for (size_t t = 0; t < ticks; ++t) {
-    cv::Mat map = renderer.Map(replays, t * dt, scale);
-    std::vector<cv::Mat> panels;
-    for (const Replay& r : replays) {
-      panels.push_back(cv::imdecode(r.ticks[std::min(t, r.ticks.size() - 1)],
-                                    cv::IMREAD_COLOR));
-    }
-    cv::Mat column;
-    cv::vconcat(panels, column);
-    // Both sides at the same height.
-    const int height = std::max(map.rows, column.rows);
-    cv::Mat frame(height, map.cols + column.cols, CV_8UC3,
-                  cv::Scalar(255, 255, 255));
-    map.copyTo(frame(cv::Rect(0, 0, map.cols, map.rows)));
-    column.copyTo(frame(cv::Rect(map.cols, 0, column.cols, column.rows)));
-    if (!writer.isOpened()) {
-      writer.open(out, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                  args.IntOr("fps", static_cast<int>(std::lround(1.0 / dt))),
-                  frame.size());
-      if (!writer.isOpened()) {
-        throw InputError(out, "", "cannot open the video writer (mp4v)");
-      }
-    }
-    writer.write(frame);
-  }
-  writer.release();
-  std::cout << "wrote " << out << " (" << ticks << " frames)\n";
+  const int fps = args.IntOr("fps", static_cast<int>(std::lround(1.0 / dt)));
+  const size_t frames = WriteVideo(renderer, replays, scale, dt, fps, out);
+  std::cout << "wrote " << out << " (" << frames << " frames)\n";
   return 0;
 }
 

@@ -26,25 +26,13 @@ void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
   }
 }
 
-}  // namespace
-
-int RunViewCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("view", argv, {{"pose"}, {"pair"}, {"out"}});
-  if (args.positional().size() != 1 || args.Has("pose") == args.Has("pair")) {
-    args.Fail("arguments",
-              "usage: povbench view SCENARIO.json (--pose x,y,yaw | --pair K) "
-              "--out DIR");
-  }
-  const auto out = args.Value("out");
-  if (!out) {
-    args.Fail("--out", "is required");
-  }
-  const Scenario scenario = LoadScenario(args.positional()[0]);
+// The pose of --pose, or the start of --pair K as an episode would begin;
+// checked to be free.
+Eigen::Vector3d ViewPose(const CliArgs& args, const Scenario& scenario) {
   std::vector<double> pose;
   if (args.Has("pose")) {
     pose = args.Numbers("pose", 3);
   } else {
-    // The start of pair K, as an episode would begin.
     const int k = args.IntOr("pair", 0);
     Scenario some = scenario;
     if (some.pairs.empty()) {
@@ -59,9 +47,9 @@ int RunViewCommand(const std::vector<std::string>& argv) {
     }
     pose = {pairs[k].start.x(), pairs[k].start.y(), pairs[k].start.z()};
   }
+  const Eigen::Vector3d p(pose[0], pose[1], pose[2]);
   bool outside = false;
-  const Obstacle* hit = FootprintOverlap(
-      scenario, Eigen::Vector3d(pose[0], pose[1], pose[2]), &outside);
+  const Obstacle* hit = FootprintOverlap(scenario, p, &outside);
   if (outside) {
     args.Fail("--pose", "the robot's footprint leaves the arena");
   }
@@ -69,9 +57,26 @@ int RunViewCommand(const std::vector<std::string>& argv) {
     args.Fail("--pose",
               "the robot's footprint overlaps the obstacle at " + hit->source);
   }
+  return p;
+}
 
+}  // namespace
+
+int RunViewCommand(const std::vector<std::string>& argv) {
+  const CliArgs args("view", argv, {{"pose"}, {"pair"}, {"out"}});
+  if (args.positional().size() != 1 || args.Has("pose") == args.Has("pair")) {
+    args.Fail("arguments",
+              "usage: povbench view SCENARIO.json (--pose x,y,yaw | --pair K) "
+              "--out DIR");
+  }
+  const auto out = args.Value("out");
+  if (!out) {
+    args.Fail("--out", "is required");
+  }
+  const Scenario scenario = LoadScenario(args.positional()[0]);
+  const Eigen::Vector3d pose = ViewPose(args, scenario);
   const TerrainMap terrain(scenario);
-  const World world(scenario, {pose[0], pose[1], pose[2]});
+  const World world(scenario, {pose.x(), pose.y(), pose.z()});
   CameraRenderer renderer{CameraModel(scenario.camera)};
   CameraFrame frame;
   renderer.Render(world, terrain, &frame);

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "common/fixed_text.h"
-#include "report/metrics.h"
 #include "common/input_error.h"
+#include "report/metrics.h"
 
 namespace povbench {
 
@@ -41,79 +41,92 @@ std::string EscapeLatex(const std::string& s) {
   return out;
 }
 
+void RenderMarkdown(const std::vector<std::string>& header,
+                    const std::vector<Row>& rows,
+                    const std::vector<bool>& numeric, std::ostream& out) {
+  out << "|";
+  for (const std::string& h : header)
+    out << " " << h << " |";
+  out << "\n|";
+  for (size_t i = 0; i < header.size(); ++i)
+    out << (numeric[i] ? " ---: |" : " --- |");
+  out << "\n";
+  for (const Row& row : rows) {
+    out << "|";
+    for (const Cell& c : row) {
+      out << " " << (c.best ? "**" + c.text + "**" : c.text) << " |";
+    }
+    out << "\n";
+  }
+}
+
+void RenderCsv(const std::vector<std::string>& header,
+               const std::vector<Row>& rows, std::ostream& out) {
+  auto quote = [](const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos)
+      return s;
+    std::string q = "\"";
+    for (char c : s) {
+      q += c;
+      if (c == '"')
+        q += '"';
+    }
+    return q + "\"";
+  };
+  for (size_t i = 0; i < header.size(); ++i)
+    out << (i ? "," : "") << quote(header[i]);
+  out << ",best\n";
+  for (const Row& row : rows) {
+    std::string best;
+    for (size_t i = 0; i < row.size(); ++i) {
+      out << (i ? "," : "") << quote(row[i].text);
+      if (row[i].best)
+        best += (best.empty() ? "" : ";") + header[i];
+    }
+    out << "," << quote(best) << "\n";
+  }
+}
+
+void RenderLatex(const std::vector<std::string>& header,
+                 const std::vector<Row>& rows, const std::vector<bool>& numeric,
+                 const std::vector<size_t>& group_starts, std::ostream& out) {
+  out << "\\begin{tabular}{";
+  for (size_t i = 0; i < header.size(); ++i)
+    out << (numeric[i] ? "r" : "l");
+  out << "}\n\\toprule\n";
+  for (size_t i = 0; i < header.size(); ++i) {
+    out << (i ? " & " : "") << EscapeLatex(header[i]);
+  }
+  out << " \\\\\n\\midrule\n";
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (r > 0 && std::find(group_starts.begin(), group_starts.end(), r) !=
+                     group_starts.end()) {
+      out << "\\midrule\n";
+    }
+    for (size_t i = 0; i < rows[r].size(); ++i) {
+      const std::string t = EscapeLatex(rows[r][i].text);
+      out << (i ? " & " : "") << (rows[r][i].best ? "\\textbf{" + t + "}" : t);
+    }
+    out << " \\\\\n";
+  }
+  out << "\\bottomrule\n\\end{tabular}\n";
+}
+
 std::string Render(const std::vector<std::string>& header,
                    const std::vector<Row>& rows, TableFormat format,
                    const std::vector<bool>& numeric,
                    const std::vector<size_t>& group_starts) {
   std::ostringstream out;
   switch (format) {
-    case TableFormat::kMarkdown: {
-      out << "|";
-      for (const std::string& h : header)
-        out << " " << h << " |";
-      out << "\n|";
-      for (size_t i = 0; i < header.size(); ++i)
-        out << (numeric[i] ? " ---: |" : " --- |");
-      out << "\n";
-      for (const Row& row : rows) {
-        out << "|";
-        for (const Cell& c : row) {
-          out << " " << (c.best ? "**" + c.text + "**" : c.text) << " |";
-        }
-        out << "\n";
-      }
+    case TableFormat::kMarkdown:
+      RenderMarkdown(header, rows, numeric, out);
       break;
-    }
-    case TableFormat::kCsv: {
-      auto quote = [](const std::string& s) {
-        if (s.find_first_of(",\"\n") == std::string::npos)
-          return s;
-        std::string q = "\"";
-        for (char c : s) {
-          q += c;
-          if (c == '"')
-            q += '"';
-        }
-        return q + "\"";
-      };
-      for (size_t i = 0; i < header.size(); ++i)
-        out << (i ? "," : "") << quote(header[i]);
-      out << ",best\n";
-      for (const Row& row : rows) {
-        std::string best;
-        for (size_t i = 0; i < row.size(); ++i) {
-          out << (i ? "," : "") << quote(row[i].text);
-          if (row[i].best)
-            best += (best.empty() ? "" : ";") + header[i];
-        }
-        out << "," << quote(best) << "\n";
-      }
+    case TableFormat::kCsv:
+      RenderCsv(header, rows, out);
       break;
-    }
-    case TableFormat::kLatex: {
-      out << "\\begin{tabular}{";
-      for (size_t i = 0; i < header.size(); ++i)
-        out << (numeric[i] ? "r" : "l");
-      out << "}\n\\toprule\n";
-      for (size_t i = 0; i < header.size(); ++i) {
-        out << (i ? " & " : "") << EscapeLatex(header[i]);
-      }
-      out << " \\\\\n\\midrule\n";
-      for (size_t r = 0; r < rows.size(); ++r) {
-        if (r > 0 && std::find(group_starts.begin(), group_starts.end(), r) !=
-                         group_starts.end()) {
-          out << "\\midrule\n";
-        }
-        for (size_t i = 0; i < rows[r].size(); ++i) {
-          const std::string t = EscapeLatex(rows[r][i].text);
-          out << (i ? " & " : "")
-              << (rows[r][i].best ? "\\textbf{" + t + "}" : t);
-        }
-        out << " \\\\\n";
-      }
-      out << "\\bottomrule\n\\end{tabular}\n";
+    case TableFormat::kLatex:
+      RenderLatex(header, rows, numeric, group_starts, out);
       break;
-    }
   }
   return out.str();
 }
@@ -246,12 +259,12 @@ std::string LongTable(const Report& report, TableFormat format) {
       starts.push_back(rows.size());
       scenario = s.scenario;
     }
-    Row row = {{s.scenario},
-               {s.planner},
-               {std::to_string(s.n)},
-               {Fixed(s.success_rate, 2) + " [" +
-                Fixed(s.success_ci95.first, 2) + ", " +
-                Fixed(s.success_ci95.second, 2) + "]"}};
+    Row row = {
+        {s.scenario},
+        {s.planner},
+        {std::to_string(s.n)},
+        {Fixed(s.success_rate, 2) + " [" + Fixed(s.success_ci95.first, 2) +
+         ", " + Fixed(s.success_ci95.second, 2) + "]"}};
     values[3].push_back(s.success_rate);
     valid[3].push_back(true);
     for (size_t k = 0; k < columns.size(); ++k) {
