@@ -32,6 +32,8 @@ if(POVBENCH_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(box2d 2.4 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -64,6 +66,9 @@ add_subdirectory(report)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(app)
+# `cmake --install build --prefix P`: the povbench binary and the plugin
+# package (find_package(povbench) -> povbench::plugin_abi).
+include(cmake/Install.cmake)
 
 if(POVBENCH_BUILD_TESTS OR POVBENCH_BUILD_BENCHMARKS)
   enable_testing()

@@ -8,6 +8,20 @@ target_link_libraries(povbench_planner_api PUBLIC povbench_common
   povbench_geometry povbench_camera_model opencv_core Eigen3::Eigen
   nlohmann_json::nlohmann_json)
 
+# The plugin C ABI (api/plugin_abi.h, plain C) as the header-only target
+# povbench::plugin_abi, the one target an out-of-tree plugin links to (the
+# installed package exports it; cmake/Install.cmake). Plugins include it as
+# "povbench/plugin_abi.h": in the tree from a build-tree copy of the one real
+# header, re-copied whenever it changes (configure_file re-runs CMake).
+configure_file(api/plugin_abi.h
+  ${PROJECT_BINARY_DIR}/include/povbench/plugin_abi.h COPYONLY)
+add_library(povbench_plugin_abi INTERFACE)
+add_library(povbench::plugin_abi ALIAS povbench_plugin_abi)
+target_include_directories(povbench_plugin_abi INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(povbench_plugin_abi PROPERTIES EXPORT_NAME plugin_abi)
+
 add_subdirectory(vision)
 add_subdirectory(motion)
 add_subdirectory(povnav)

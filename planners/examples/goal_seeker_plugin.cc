@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <new>
 
-#include "planners/api/plugin_abi.h"
+#include "povbench/plugin_abi.h"
 
 namespace {
 
