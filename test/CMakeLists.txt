@@ -74,3 +74,17 @@ if(POVBENCH_BUILD_BENCHMARKS)
     POVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(povbench-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+
+if(POVBENCH_BUILD_TESTS)
+  # Checks beside the GoogleTest suite, run by ctest (and so scripts/test):
+  # the installed package builds the example plugin outside the tree, every
+  # tracked .cc/.h is clang-formatted, and the committed scenarios, suites,
+  # reports and docs/formats.md examples match docs/schemas/ (Debian's
+  # python3 with python3-jsonschema, which scripts/setup installs).
+  add_subdirectory(package)
+  add_subdirectory(style)
+  add_test(NAME FormatSchemas
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/formats/check_schemas.py
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(FormatSchemas PROPERTIES TIMEOUT 120)
+endif()
