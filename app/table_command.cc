@@ -4,9 +4,37 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/table_options.h"
+#include "povbench/build_info.h"
 #include "report/table.h"
 
 namespace povbench {
+
+namespace {
+
+// A report made by code other than this binary's (another code
+// fingerprint: engine/provenance.cc) may not be what this code produces.
+// Says so on stderr, and above Markdown and LaTeX tables.
+void MarkIfStale(const Report& report, const std::string& file,
+                 TableFormat format) {
+  const std::string theirs = report.context.value("code_fingerprint", "");
+  if (theirs == build_info::kCodeFingerprint) {
+    return;
+  }
+  const std::string line =
+      "stale: " + file + " was made by code " +
+      (theirs.empty() ? std::string("without a fingerprint") : theirs) +
+      " (commit " + report.context.value("git_commit", "unknown") +
+      "), this binary is code " + build_info::kCodeFingerprint +
+      "; scripts/make_results regenerates committed results";
+  std::cerr << "povbench: " << line << "\n";
+  if (format == TableFormat::kMarkdown) {
+    std::cout << "> **" << line << "**\n\n";
+  } else if (format == TableFormat::kLatex) {
+    std::cout << "% " << line << "\n";
+  }
+}
+
+}  // namespace
 
 int RunTableCommand(const std::vector<std::string>& argv) {
   const CliArgs args("table", argv, {{"format"}, {"layout"}, {"labels"}});
@@ -22,6 +50,7 @@ int RunTableCommand(const std::vector<std::string>& argv) {
   const std::vector<std::string> given = args.List("labels");
   for (size_t i = 0; i < args.positional().size(); ++i) {
     reports.push_back(ReadReport(args.positional()[i]));
+    MarkIfStale(reports.back(), args.positional()[i], format);
     labels.push_back(
         i < given.size()
             ? given[i]

@@ -116,6 +116,7 @@ nlohmann::json BuildContext(const Suite& suite, const std::string& command) {
   }
   return {{"povbench_version", build_info::kVersion},
           {"git_commit", build_info::kGitCommit},
+          {"code_fingerprint", build_info::kCodeFingerprint},
           {"date", UtcNow()},
           {"host", Host()},
           {"cpu", CpuModel()},
