@@ -51,14 +51,6 @@ nlohmann::json LoadScenarioDocument(const std::string& path,
 
 }  // namespace
 
-std::string DefaultVariantName(const std::string& type) {
-  if (type == "idwa")
-    return "i-dwa";
-  if (type == "dwa")
-    return "dwa-full";
-  return type;
-}
-
 std::vector<std::pair<std::string, nlohmann::json>> ExpandSweep(
     const std::string& name, const nlohmann::json& params,
     const nlohmann::json& sweep, const std::string& file,
@@ -124,9 +116,11 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
     suite.name = root.StringOr("name", file);
     suite.scenarios.push_back({file, doc});
     for (const PlannerInfo& info : registry.planners()) {
-      suite.planners.push_back(MakeVariant(DefaultVariantName(info.type),
-                                           info.type, nlohmann::json::object(),
-                                           registry, file, "planners"));
+      for (const VariantSpec& variant : info.DefaultVariants()) {
+        suite.planners.push_back(MakeVariant(variant.name, info.type,
+                                             variant.params, registry, file,
+                                             "planners"));
+      }
     }
     return suite;
   }
@@ -182,7 +176,9 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
   for (const JsonNode& p : planners.Elements()) {
     p.ExpectOnlyKeys({"name", "type", "params", "sweep"});
     const std::string type = p.At("type").String();
-    const std::string name = p.StringOr("name", DefaultVariantName(type));
+    const std::string name = p.StringOr(
+        "name",
+        registry.Get(type, file, p.path() + ".type").DefaultVariantName());
     const nlohmann::json params =
         p.Has("params") ? p.raw()["params"] : nlohmann::json::object();
     std::vector<std::pair<std::string, nlohmann::json>> variants = {

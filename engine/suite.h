@@ -46,10 +46,6 @@ struct Suite {
   nlohmann::json source = nlohmann::json::object();  // For provenance.
 };
 
-// The default variant name of a registered type in suites made from bare
-// scenarios: the paper's names for the built-ins, the type otherwise.
-std::string DefaultVariantName(const std::string& type);
-
 // Reads a suite file, or a scenario file (as a one-scenario suite of every
 // registered planner). Sweeps expand into variants. Throws InputError
 // naming the file, the JSON path and the problem.

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 #include "common/input_error.h"
 
@@ -14,6 +13,60 @@ std::string Format(double x) {
   std::ostringstream out;
   out << x;
   return out.str();
+}
+
+std::string Joined(const std::vector<std::string>& names,
+                   const std::string& separator) {
+  std::string text;
+  for (const std::string& n : names) {
+    text += (text.empty() ? "" : separator) + n;
+  }
+  return text;
+}
+
+bool Contains(const std::vector<std::string>& names, const std::string& name) {
+  for (const std::string& n : names) {
+    if (n == name) {
+      return true;
+    }
+  }
+  return false;
+}
+
+nlohmann::json CheckList(const ParamSpec& spec, const nlohmann::json& v) {
+  if (!v.is_string()) {
+    throw ParamError(
+        spec.name, "expected a comma-separated list of names, got " + v.dump());
+  }
+  const std::vector<std::string> names = SplitList(v.get<std::string>());
+  if (names.empty()) {
+    throw ParamError(spec.name, "expected at least one name");
+  }
+  for (const std::string& n : names) {
+    if (!Contains(spec.choices, n)) {
+      throw ParamError(spec.name, "unknown name \"" + n + "\" (known: " +
+                                      Joined(spec.choices, ", ") + ")");
+    }
+  }
+  return v;
+}
+
+nlohmann::json CheckNumber(const ParamSpec& spec, const nlohmann::json& v) {
+  if (!v.is_number()) {
+    throw ParamError(spec.name, "expected a number, got " + v.dump());
+  }
+  const double x = v.get<double>();
+  if (spec.kind == ParamKind::kInteger && x != std::floor(x)) {
+    throw ParamError(spec.name, "expected an integer, got " + v.dump());
+  }
+  if (!(x >= spec.min_value && x <= spec.max_value)) {
+    throw ParamError(spec.name,
+                     "value " + v.dump() + " is outside " + spec.RangeText());
+  }
+  if (spec.kind == ParamKind::kInteger) {
+    return static_cast<int>(std::lround(x));
+  }
+  return x;
 }
 
 }  // namespace
@@ -42,8 +95,16 @@ ParamSpec ParamSpec::Boolean(std::string name, bool value, std::string doc) {
 
 ParamSpec ParamSpec::Choice(std::string name, std::vector<std::string> choices,
                             std::string doc) {
-  return {std::move(name),    ParamKind::kChoice, 0.0, 0.0, 0.0,
-          std::move(choices), std::move(doc)};
+  std::string first = choices.empty() ? "" : choices.front();
+  return {
+      std::move(name), ParamKind::kChoice, 0.0, 0.0, 0.0, std::move(choices),
+      std::move(doc),  std::move(first)};
+}
+
+ParamSpec ParamSpec::List(std::string name, std::string value,
+                          std::vector<std::string> known, std::string doc) {
+  return {std::move(name), ParamKind::kList, 0.0, 0.0, 0.0, std::move(known),
+          std::move(doc),  std::move(value)};
 }
 
 std::string ParamSpec::DefaultText() const {
@@ -51,7 +112,8 @@ std::string ParamSpec::DefaultText() const {
     case ParamKind::kBoolean:
       return default_value != 0.0 ? "true" : "false";
     case ParamKind::kChoice:
-      return choices.empty() ? "" : choices.front();
+    case ParamKind::kList:
+      return default_string;
     default:
       return Format(default_value);
   }
@@ -61,13 +123,10 @@ std::string ParamSpec::RangeText() const {
   switch (kind) {
     case ParamKind::kBoolean:
       return "true|false";
-    case ParamKind::kChoice: {
-      std::string text;
-      for (const std::string& c : choices) {
-        text += (text.empty() ? "" : "|") + c;
-      }
-      return text;
-    }
+    case ParamKind::kChoice:
+      return Joined(choices, "|");
+    case ParamKind::kList:
+      return "comma-separated, of " + Joined(choices, "|");
     default: {
       // Built piecewise: "[" + string trips a GCC 12 -Wrestrict false alarm.
       std::string text(1, '[');
@@ -80,12 +139,68 @@ std::string ParamSpec::RangeText() const {
   }
 }
 
-double ParamValues::Number(const std::string& name) const {
-  const auto it = numbers_.find(name);
-  if (it == numbers_.end()) {
+nlohmann::json ParamSpec::DefaultJson() const {
+  switch (kind) {
+    case ParamKind::kNumber:
+      return default_value;
+    case ParamKind::kInteger:
+      return static_cast<int>(std::lround(default_value));
+    case ParamKind::kBoolean:
+      return default_value != 0.0;
+    default:
+      return default_string;
+  }
+}
+
+ParamError::ParamError(std::string name, std::string problem)
+    : std::invalid_argument(name + ": " + problem),
+      name_(std::move(name)),
+      problem_(std::move(problem)) {}
+
+nlohmann::json CheckParam(const ParamSpec& spec, const nlohmann::json& v) {
+  switch (spec.kind) {
+    case ParamKind::kBoolean:
+      if (!v.is_boolean()) {
+        throw ParamError(spec.name, "expected true or false");
+      }
+      return v;
+    case ParamKind::kChoice:
+      if (!v.is_string() || !Contains(spec.choices, v.get<std::string>())) {
+        throw ParamError(spec.name, "expected one of " + spec.RangeText() +
+                                        ", got " + v.dump());
+      }
+      return v;
+    case ParamKind::kList:
+      return CheckList(spec, v);
+    default:
+      return CheckNumber(spec, v);
+  }
+}
+
+std::vector<std::string> SplitList(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const size_t first = item.find_first_not_of(' ');
+    const size_t last = item.find_last_not_of(' ');
+    out.push_back(
+        first == std::string::npos ? "" : item.substr(first, last - first + 1));
+  }
+  return out;
+}
+
+const nlohmann::json& ParamValues::At(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) {
     throw std::logic_error("undeclared parameter " + name);
   }
-  return it->second;
+  return *it;
+}
+
+double ParamValues::Number(const std::string& name) const {
+  const nlohmann::json& v = At(name);
+  return v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.get<double>();
 }
 
 int ParamValues::Integer(const std::string& name) const {
@@ -97,37 +212,15 @@ bool ParamValues::Boolean(const std::string& name) const {
 }
 
 const std::string& ParamValues::Choice(const std::string& name) const {
-  const auto it = choices_.find(name);
-  if (it == choices_.end()) {
-    throw std::logic_error("undeclared parameter " + name);
-  }
-  return it->second;
-}
-
-void ParamValues::SetNumber(const std::string& name, double value) {
-  numbers_[name] = value;
-}
-
-void ParamValues::SetChoice(const std::string& name, std::string value) {
-  choices_[name] = std::move(value);
+  return At(name).get_ref<const std::string&>();
 }
 
 nlohmann::json ParamValues::ToJson(const std::vector<ParamSpec>& specs) const {
   nlohmann::json out = nlohmann::json::object();
   for (const ParamSpec& s : specs) {
-    switch (s.kind) {
-      case ParamKind::kNumber:
-        out[s.name] = Number(s.name);
-        break;
-      case ParamKind::kInteger:
-        out[s.name] = Integer(s.name);
-        break;
-      case ParamKind::kBoolean:
-        out[s.name] = Boolean(s.name);
-        break;
-      case ParamKind::kChoice:
-        out[s.name] = Choice(s.name);
-        break;
+    const nlohmann::json& v = At(s.name);
+    if (s.echo_default || v != s.DefaultJson()) {
+      out[s.name] = v;
     }
   }
   return out;
@@ -136,16 +229,12 @@ nlohmann::json ParamValues::ToJson(const std::vector<ParamSpec>& specs) const {
 ParamValues ResolveParams(const std::vector<ParamSpec>& specs,
                           const nlohmann::json& given, const std::string& file,
                           const std::string& path) {
-  ParamValues values;
+  nlohmann::json values = nlohmann::json::object();
   for (const ParamSpec& s : specs) {
-    if (s.kind == ParamKind::kChoice) {
-      values.SetChoice(s.name, s.choices.empty() ? "" : s.choices.front());
-    } else {
-      values.SetNumber(s.name, s.default_value);
-    }
+    values[s.name] = s.DefaultJson();
   }
   if (given.is_null()) {
-    return values;
+    return ParamValues(std::move(values));
   }
   if (!given.is_object()) {
     throw InputError(file, path, "parameters must be an object");
@@ -159,56 +248,22 @@ ParamValues ResolveParams(const std::vector<ParamSpec>& specs,
       }
     }
     if (spec == nullptr) {
-      std::string known;
+      std::vector<std::string> known;
       for (const ParamSpec& s : specs) {
-        known += (known.empty() ? "" : ", ") + s.name;
+        known.push_back(s.name);
       }
       throw InputError(file, place,
                        "unknown parameter \"" + it.key() + "\" (known: " +
-                           (known.empty() ? "none" : known) + ")");
+                           (known.empty() ? "none" : Joined(known, ", ")) +
+                           ")");
     }
-    const nlohmann::json& v = it.value();
-    switch (spec->kind) {
-      case ParamKind::kBoolean:
-        if (!v.is_boolean()) {
-          throw InputError(file, place, "expected true or false");
-        }
-        values.SetNumber(spec->name, v.get<bool>() ? 1.0 : 0.0);
-        break;
-      case ParamKind::kChoice: {
-        const std::string choice = v.is_string() ? v.get<std::string>() : "";
-        bool ok = false;
-        for (const std::string& c : spec->choices) {
-          ok = ok || c == choice;
-        }
-        if (!ok) {
-          throw InputError(
-              file, place,
-              "expected one of " + spec->RangeText() + ", got " + v.dump());
-        }
-        values.SetChoice(spec->name, choice);
-        break;
-      }
-      case ParamKind::kNumber:
-      case ParamKind::kInteger: {
-        if (!v.is_number()) {
-          throw InputError(file, place, "expected a number, got " + v.dump());
-        }
-        const double x = v.get<double>();
-        if (spec->kind == ParamKind::kInteger && x != std::floor(x)) {
-          throw InputError(file, place, "expected an integer, got " + v.dump());
-        }
-        if (!(x >= spec->min_value && x <= spec->max_value)) {
-          throw InputError(
-              file, place,
-              "value " + v.dump() + " is outside " + spec->RangeText());
-        }
-        values.SetNumber(spec->name, x);
-        break;
-      }
+    try {
+      values[spec->name] = CheckParam(*spec, it.value());
+    } catch (const ParamError& e) {
+      throw InputError(file, place, e.problem());
     }
   }
-  return values;
+  return ParamValues(std::move(values));
 }
 
 }  // namespace povbench

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace povbench::dwa {
 
@@ -40,98 +41,98 @@ std::vector<double> Samples(double lo, double hi, int n) {
   return out;
 }
 
-double Heading(const FootprintPose& end, const Vector2d& goal) {
-  const double to_goal = std::atan2(goal.y() - end.y, goal.x() - end.x);
-  const double error =
-      std::remainder(to_goal - end.yaw, 2.0 * std::numbers::pi);
-  return 1.0 - std::abs(error) / std::numbers::pi;
-}
-
-}  // namespace
-
-DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
-                   double omega, double dt, const Vector2d& goal,
-                   double goal_tolerance, const ObstacleField& field) {
-  DwaDecision decision;
-  if (goal.norm() <= goal_tolerance) {
-    decision.mode = "at_goal";
-    return decision;
+// Candidate (cv, cw): its arc's poses (into *poses), clearance and, when
+// it cannot stop before the first contact, its rejection.
+Candidate RollOut(const DwaConfig& config, const RobotLimits& robot, double dt,
+                  double cv, double cw, double hx, double hy,
+                  const ObstacleField& field, std::vector<FootprintPose>* poses,
+                  std::vector<double>* clearances) {
+  const int steps = static_cast<int>(poses->size());
+  Candidate c;
+  c.v = cv;
+  c.omega = cw;
+  for (int k = 0; k < steps; ++k) {
+    (*poses)[k] = ArcPose(cv, cw, (k + 1) * config.sim_dt);
   }
-  const double hx = 0.5 * robot.footprint.x() + config.margin;
-  const double hy = 0.5 * robot.footprint.y() + config.margin;
-  const Window window = DynamicWindow(v, omega, robot, dt, config.v_min);
-  const int steps = std::max(
-      1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
-  std::vector<FootprintPose> poses(steps);
-  std::vector<double> clearances;
-  for (double cv : Samples(window.v_lo, window.v_hi, config.v_samples)) {
-    for (double cw :
-         Samples(window.omega_lo, window.omega_hi, config.omega_samples)) {
-      Candidate c;
-      c.v = cv;
-      c.omega = cw;
-      for (int k = 0; k < steps; ++k) {
-        poses[k] = ArcPose(cv, cw, (k + 1) * config.sim_dt);
-      }
-      const int contact =
-          field.Clearances(poses, hx, hy, config.clearance_cap, &clearances);
-      c.clearance = config.clearance_cap;
-      for (int k = 0; k < (contact < 0 ? steps : contact + 1); ++k) {
-        c.clearance = std::min(c.clearance, clearances[k]);
-      }
-      if (contact >= 0) {
-        c.collision_time = (contact + 1) * config.sim_dt;
-      }
-      if (c.collision_time >= 0.0) {
-        // Admissible only if the robot, holding the command for one control
-        // period and then braking at full deceleration, stops within the
-        // part of the arc known to be free (up to the last free sample),
-        // in distance and in angle.
-        const double free_time = c.collision_time - config.sim_dt;
-        const bool stops = motion::StopsInTime(cv, cw, free_time, dt,
-                                               robot.a_max, robot.alpha_max);
-        if (!stops) {
-          c.rejection = Rejection::kCollision;
-          ++decision.rejected_collision;
-        }
-      }
-      c.heading = Heading(poses.back(), goal);
-      c.velocity = robot.v_max > 0.0 ? cv / robot.v_max : 0.0;
-      decision.candidates.push_back(c);
+  const int contact =
+      field.Clearances(*poses, hx, hy, config.clearance_cap, clearances);
+  c.clearance = config.clearance_cap;
+  for (int k = 0; k < (contact < 0 ? steps : contact + 1); ++k) {
+    c.clearance = std::min(c.clearance, (*clearances)[k]);
+  }
+  if (contact >= 0) {
+    c.collision_time = (contact + 1) * config.sim_dt;
+  }
+  if (c.collision_time >= 0.0) {
+    // Admissible only if the robot, holding the command for one control
+    // period and then braking at full deceleration, stops within the
+    // part of the arc known to be free (up to the last free sample),
+    // in distance and in angle.
+    const double free_time = c.collision_time - config.sim_dt;
+    const bool stops = motion::StopsInTime(cv, cw, free_time, dt, robot.a_max,
+                                           robot.alpha_max);
+    if (!stops) {
+      c.rejection = Rejection::kCollision;
     }
   }
-  // Normalise each term by its sum over the admissible arcs.
-  double sum_h = 0.0, sum_c = 0.0, sum_v = 0.0;
-  for (const Candidate& c : decision.candidates) {
-    if (c.rejection == Rejection::kNone) {
-      sum_h += c.heading;
-      sum_c += c.clearance;
-      sum_v += c.velocity;
+  return c;
+}
+
+// Scores the admissible candidates: each critic's value over its sum across
+// them, weighted by its scale, summed in the critics' order; sets best.
+void Score(const std::vector<Critic>& critics, DwaDecision* decision) {
+  const size_t n = critics.size();
+  std::vector<double> sums(n, 0.0);
+  for (size_t i = 0; i < decision->candidates.size(); ++i) {
+    if (decision->candidates[i].rejection == Rejection::kNone) {
+      for (size_t k = 0; k < n; ++k) {
+        sums[k] += decision->critic_values[i * n + k];
+      }
     }
   }
   auto part = [](double x, double sum) { return sum > 0.0 ? x / sum : 0.0; };
   double best_score = -1.0;
-  for (size_t i = 0; i < decision.candidates.size(); ++i) {
-    Candidate& c = decision.candidates[i];
+  for (size_t i = 0; i < decision->candidates.size(); ++i) {
+    Candidate& c = decision->candidates[i];
     if (c.rejection != Rejection::kNone) {
       continue;
     }
-    c.score = config.heading_weight * part(c.heading, sum_h) +
-              config.clearance_weight * part(c.clearance, sum_c) +
-              config.velocity_weight * part(c.velocity, sum_v);
+    const double* values = &decision->critic_values[i * n];
+    // The first term starts the sum (not 0 + it) to keep the order of the
+    // arithmetic of the fixed three-term objective this replaced.
+    double score = 0.0;
+    for (size_t k = 0; k < n; ++k) {
+      const double term = critics[k].scale * part(values[k], sums[k]);
+      score = k == 0 ? term : score + term;
+    }
+    c.score = score;
     if (c.score > best_score) {
       best_score = c.score;
-      decision.best = static_cast<int>(i);
+      decision->best = static_cast<int>(i);
     }
   }
-  if (decision.best >= 0) {
-    const Candidate& c = decision.candidates[decision.best];
-    decision.action = {c.v, c.omega};
-    decision.mode = "arc";
-    return decision;
+}
+
+// The weight of each critic in DwaConfig: <name>_weight, the parameter
+// names suites already use.
+double DwaConfig::*WeightOf(const std::string& critic) {
+  if (critic == "heading") {
+    return &DwaConfig::heading_weight;
   }
-  // No admissible arc: turn in place towards the side whose rotation keeps
-  // more clearance (tie: towards the goal).
+  if (critic == "clearance") {
+    return &DwaConfig::clearance_weight;
+  }
+  if (critic == "velocity") {
+    return &DwaConfig::velocity_weight;
+  }
+  return nullptr;
+}
+
+// No admissible arc: turn in place towards the side whose rotation keeps
+// more clearance (tie: towards the goal).
+Action TurnInPlace(const DwaConfig& config, const RobotLimits& robot,
+                   const Vector2d& goal, double hx, double hy,
+                   const ObstacleField& field) {
   const double probe = 0.35;  // rad, about 20 degrees
   const double left =
       field.Clearance({0.0, 0.0, probe}, hx, hy, config.clearance_cap);
@@ -141,9 +142,87 @@ DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
   if (side == 0.0) {
     side = goal.y() >= 0.0 ? 1.0 : -1.0;
   }
-  decision.action = {0.0, side * config.turn_rate * robot.omega_max};
+  return {0.0, side * config.turn_rate * robot.omega_max};
+}
+
+}  // namespace
+
+std::vector<Critic> MakeCritics(const DwaConfig& config) {
+  std::vector<Critic> out;
+  for (const std::string& name : SplitList(config.critics)) {
+    const CriticFn score = FindCritic(name);
+    if (score == nullptr || WeightOf(name) == nullptr) {
+      std::string known;
+      for (const std::string& n : CriticNames()) {
+        known += (known.empty() ? "" : ", ") + n;
+      }
+      throw ParamError(
+          "critics", "unknown critic \"" + name + "\" (known: " + known + ")");
+    }
+    out.push_back({name, config.*WeightOf(name), score});
+  }
+  return out;
+}
+
+double DwaDecision::CriticValue(size_t i, const std::string& name) const {
+  for (size_t k = 0; k < critic_names.size(); ++k) {
+    if (critic_names[k] == name) {
+      return critic_values.at(i * critic_names.size() + k);
+    }
+  }
+  throw std::out_of_range("no critic " + name);
+}
+
+DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
+                   const RobotLimits& robot, double v, double omega, double dt,
+                   const Vector2d& goal, double goal_tolerance,
+                   const ObstacleField& field) {
+  DwaDecision decision;
+  if (goal.norm() <= goal_tolerance) {
+    decision.mode = "at_goal";
+    return decision;
+  }
+  for (const Critic& c : critics) {
+    decision.critic_names.push_back(c.name);
+  }
+  const double hx = 0.5 * robot.footprint.x() + config.margin;
+  const double hy = 0.5 * robot.footprint.y() + config.margin;
+  const Window window = DynamicWindow(v, omega, robot, dt, config.v_min);
+  const int steps = std::max(
+      1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
+  std::vector<FootprintPose> poses(steps);
+  std::vector<double> clearances;
+  const CriticContext context{goal, robot.v_max, nullptr};
+  for (double cv : Samples(window.v_lo, window.v_hi, config.v_samples)) {
+    for (double cw :
+         Samples(window.omega_lo, window.omega_hi, config.omega_samples)) {
+      const Candidate c = RollOut(config, robot, dt, cv, cw, hx, hy, field,
+                                  &poses, &clearances);
+      decision.rejected_collision += c.rejection == Rejection::kCollision;
+      const Trajectory t{cv, cw, &poses, c.clearance};
+      for (const Critic& critic : critics) {
+        decision.critic_values.push_back(critic.score(t, context));
+      }
+      decision.candidates.push_back(c);
+    }
+  }
+  Score(critics, &decision);
+  if (decision.best >= 0) {
+    const Candidate& c = decision.candidates[decision.best];
+    decision.action = {c.v, c.omega};
+    decision.mode = "arc";
+    return decision;
+  }
+  decision.action = TurnInPlace(config, robot, goal, hx, hy, field);
   decision.mode = "no_admissible_arc";
   return decision;
+}
+
+DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
+                   double omega, double dt, const Vector2d& goal,
+                   double goal_tolerance, const ObstacleField& field) {
+  return Decide(config, MakeCritics(config), robot, v, omega, dt, goal,
+                goal_tolerance, field);
 }
 
 void TraceCandidates(const DwaConfig& config, const DwaDecision& decision,

@@ -5,8 +5,10 @@
 
 #include <Eigen/Core>
 
+#include "planners/api/config_table.h"
 #include "planners/api/observation.h"
 #include "planners/api/trace.h"
+#include "planners/dwa/critics.h"
 #include "planners/motion/arc.h"
 #include "planners/motion/obstacle_field.h"
 
@@ -20,6 +22,7 @@ using motion::ShapeObstacleField;
 
 // The Dynamic Window Approach (Fox, Burgard and Thrun, 1997), shared by the
 // image DWA and the full-knowledge DWA; only the obstacle field differs.
+// The parameters both declare (Table(), in dwa_params.cc).
 struct DwaConfig {
   int v_samples = 11;
   int omega_samples = 21;
@@ -34,7 +37,18 @@ struct DwaConfig {
   double margin = 0.05;           // m added around the footprint
   double v_min = 0.0;             // no reversing: the camera looks forward
   double turn_rate = 0.8;         // fraction of omega_max when no arc is safe
+  // The critics scoring the admissible arcs (critics.h), each weighted by
+  // its <name>_weight above.
+  std::string critics = "heading,clearance,velocity";
+
+  static const ConfigTable<DwaConfig>& Table();
+  // Throws ParamError naming the first field out of its range.
+  void Validate() const { Table().Check(*this); }
 };
+
+// The critics config.critics names, scaled by their weights. Throws
+// ParamError("critics", ...) naming an unknown critic and the known ones.
+std::vector<Critic> MakeCritics(const DwaConfig& config);
 
 // The velocities reachable within one control period from the measured
 // velocity under the acceleration limits, within the robot's limits.
@@ -52,9 +66,7 @@ struct Candidate {
   double clearance = 0.0;        // m along the arc, capped
   double collision_time = -1.0;  // s, -1 when the arc stays clear
   Rejection rejection = Rejection::kNone;
-  double heading = 0.0;   // in [0, 1], 1 = facing the goal at the end
-  double velocity = 0.0;  // v / v_max
-  double score = 0.0;     // G, after normalisation over admissible arcs
+  double score = 0.0;  // G, after normalisation over admissible arcs
 };
 
 struct DwaDecision {
@@ -63,6 +75,14 @@ struct DwaDecision {
   int best = -1;  // Index of the chosen candidate, -1 when none.
   int rejected_collision = 0;
   std::string mode;  // "arc", "no_admissible_arc", "at_goal"
+  // The critics' raw values: candidates x critics, row-major, in the order
+  // of `critic_names`.
+  std::vector<std::string> critic_names;
+  std::vector<double> critic_values;
+
+  // The raw value of critic `name` for candidate `i` (throws
+  // std::out_of_range when no such critic scored).
+  double CriticValue(size_t i, const std::string& name) const;
 };
 
 // One DWA decision. An arc is admissible when the robot, holding the
@@ -70,11 +90,17 @@ struct DwaDecision {
 // alpha_max, stops before the first contact of its footprint (grown by the
 // margin) along the roll-out (Fox's admissible velocities, with the
 // reaction delay, and measured to the last sample known free). Admissible
-// arcs are scored by G = alpha heading + beta clearance + gamma velocity,
-// each term divided by its sum over the admissible arcs (so no term's
-// scale dominates and the weights trade like against like). With no
-// admissible arc the robot turns in place towards the side whose in-place
-// rotation keeps more clearance; at the goal it stops.
+// arcs are scored by G = sum of scale_k critic_k (by default alpha heading
+// + beta clearance + gamma velocity), each critic's value divided by its
+// sum over the admissible arcs (so no term's scale dominates and the
+// weights trade like against like). With no admissible arc the robot turns
+// in place towards the side whose in-place rotation keeps more clearance;
+// at the goal it stops.
+DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
+                   const RobotLimits& robot, double v, double omega, double dt,
+                   const Eigen::Vector2d& goal, double goal_tolerance,
+                   const ObstacleField& field);
+// The same with MakeCritics(config).
 DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
                    double omega, double dt, const Eigen::Vector2d& goal,
                    double goal_tolerance, const ObstacleField& field);

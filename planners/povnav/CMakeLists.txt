@@ -6,6 +6,7 @@ add_library(povbench_povnav
   objectives.cc
   pareto.cc
   pog.cc
+  povnav_config.cc
   povnav_planner.cc
   safety_governor.cc
   servo.cc

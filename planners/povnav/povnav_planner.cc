@@ -18,83 +18,7 @@ namespace povbench {
 using Eigen::Vector2d;
 using namespace povnav;  // NOLINT: the stages read better unqualified here.
 
-std::vector<ParamSpec> PovNavPlanner::Params() {
-  return {
-      ParamSpec::Choice("variant", {"full", "no_pareto", "pog", "hog_direct"},
-                        "full: the paper; no_pareto: HOG over all of I^N; "
-                        "pog: steer at the POG; hog_direct: steer at the HOG "
-                        "without the path"),
-      ParamSpec::Number("w1", 1.0, 0.0, 100.0,
-                        "HOG weight of the deviation f1 / pi"),
-      ParamSpec::Number("w2", 2.0, 0.0, 100.0,
-                        "HOG weight of the distance to the POG / diagonal"),
-      ParamSpec::Number("w_persist", 0.5, 0.0, 100.0,
-                        "HOG weight of the distance to where the last HOG "
-                        "is now / diagonal (0: the paper's memoryless HOG)"),
-      ParamSpec::Number("footprint_margin", 0.30, 0.0, 2.0,
-                        "m added to each side of the footprint width"),
-      ParamSpec::Integer("mask_median", 0, 0, 7,
-                         "px radius of a median filter on the mask before "
-                         "the horizon, against specks of mis-segmentation "
-                         "(0: off, as published)"),
-      ParamSpec::Integer("max_shift", 3, 1, 100,
-                         "visual path: most columns it may shift per row"),
-      ParamSpec::Number("lookahead", 1.5, 0.3, 50.0,
-                        "m ahead (on the ground) of the path point that "
-                        "gives phi"),
-      ParamSpec::Number("lambda0", 2.5, 0.3, 50.0,
-                        "m: safe proximity, full speed beyond (as pixels "
-                        "through the calibration)"),
-      ParamSpec::Number("lambda_stop", 1.0, 0.3, 50.0,
-                        "m: proximity at which v reaches 0"),
-      ParamSpec::Number("min_subgoal", 1.5, 0.3, 50.0,
-                        "m: the HOG must lie at least this far (as a pixel "
-                        "distance through the calibration)"),
-      ParamSpec::Number("phi_stop", 1.5, 0.1, 3.2,
-                        "rad: |phi| at which v reaches 0"),
-      ParamSpec::Number("k_p", 0.8, 0.0, 50.0,
-                        "rate (1/s) at which the servo closes phi"),
-      ParamSpec::Number("k_d", 0.2, 0.0, 10.0, "omega per rad/s of dphi/dt"),
-      ParamSpec::Number("tau", 0.2, 0.0, 5.0,
-                        "s: low-pass time constant of dphi/dt"),
-      ParamSpec::Number("min_turn_radius", 0.0, 0.0, 10.0,
-                        "m: arcs tighter than this become turns in place "
-                        "(0: off)"),
-      ParamSpec::Boolean("safety", true,
-                         "safety governor: cut v (down to a stop) when the "
-                         "command's arc would hit the visible horizon "
-                         "(povbench's addition; false: the paper's servo)"),
-      ParamSpec::Number("safety_horizon", 1.5, 0.2, 10.0,
-                        "s the governor rolls each command out for"),
-      ParamSpec::Number("safety_memory", 10.0, 0.0, 60.0,
-                        "s the governor remembers horizon points that left "
-                        "the view (0: only what is in view)"),
-      ParamSpec::Number("speed", 1.0, 0.05, 1.0,
-                        "fraction of the robot's v_max used"),
-      ParamSpec::Number("turn_rate", 0.8, 0.05, 1.0,
-                        "fraction of omega_max when turning in place"),
-      ParamSpec::Number("final_approach", 2.5, 0.0, 50.0,
-                        "m: a goal in view nearer than this, with a corridor "
-                        "of the footprint (with margin) to it on visible "
-                        "navigable ground, is driven at directly "
-                        "(povbench's addition; 0: the paper's HOG only)"),
-      ParamSpec::Number("behind_hysteresis", 0.6, 0.0, 1.5,
-                        "rad beyond pi/2 the goal may fall while following "
-                        "a path before the robot turns to it in place"),
-  };
-}
-
 namespace {
-
-PovNavPlanner::Variant ParseVariant(const std::string& name) {
-  if (name == "no_pareto")
-    return PovNavPlanner::Variant::kNoPareto;
-  if (name == "pog")
-    return PovNavPlanner::Variant::kPog;
-  if (name == "hog_direct")
-    return PovNavPlanner::Variant::kHogDirect;
-  return PovNavPlanner::Variant::kFull;
-}
 
 // Pixel distance from p^s of the ground `forward` metres ahead on the
 // centre line: how proximities in metres become the paper's pixels.
@@ -107,19 +31,25 @@ double ProximityPixels(const CameraModel& camera, const PlanningFrame& frame,
   return std::max(0.0, frame.v_s - *row);
 }
 
-ServoGains Gains(const ParamValues& p, const PlannerContext& c,
+ServoGains Gains(const PovNavConfig& p, const PlannerContext& c,
                  const PlanningFrame& frame) {
   ServoGains g;
-  g.lambda0 = ProximityPixels(c.camera, frame, p.Number("lambda0"));
-  g.lambda_stop = ProximityPixels(c.camera, frame, p.Number("lambda_stop"));
-  g.phi_stop = p.Number("phi_stop");
-  g.k_p = p.Number("k_p");
-  g.k_d = p.Number("k_d");
-  g.tau = p.Number("tau");
-  g.v_max = p.Number("speed") * c.robot.v_max;
+  g.lambda0 = ProximityPixels(c.camera, frame, p.lambda0);
+  g.lambda_stop = ProximityPixels(c.camera, frame, p.lambda_stop);
+  g.phi_stop = p.phi_stop;
+  g.k_p = p.k_p;
+  g.k_d = p.k_d;
+  g.tau = p.tau;
+  g.v_max = p.speed * c.robot.v_max;
   g.omega_max = c.robot.omega_max;
-  g.min_turn_radius = p.Number("min_turn_radius");
+  g.min_turn_radius = p.min_turn_radius;
   return g;
+}
+
+// `config`, once it validates.
+const PovNavConfig& Validated(const PovNavConfig& config) {
+  config.Validate();
+  return config;
 }
 
 TraceColor Rgb(uint8_t r, uint8_t g, uint8_t b) {
@@ -128,33 +58,34 @@ TraceColor Rgb(uint8_t r, uint8_t g, uint8_t b) {
 
 }  // namespace
 
-PovNavPlanner::PovNavPlanner(const ParamValues& params,
+std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
+  return {{"povnav"}};
+}
+
+PovNavPlanner::PovNavPlanner(const Config& config,
                              const PlannerContext& context)
     : context_(context),
-      variant_(ParseVariant(params.Choice("variant"))),
-      weights_{params.Number("w1"), params.Number("w2"),
-               params.Number("w_persist")},
+      variant_(Validated(config).variant),
+      weights_{config.w1, config.w2, config.w_persist},
       frame_(PlanningFrame::BottomCentre(context.camera.width(),
                                          context.camera.height())),
       clearance_(FootprintClearance(context.camera, context.robot.footprint.y(),
-                                    params.Number("footprint_margin"))),
-      max_shift_(params.Integer("max_shift")),
-      turn_rate_(params.Number("turn_rate") * context.robot.omega_max),
-      behind_hysteresis_(params.Number("behind_hysteresis")),
-      safety_(params.Boolean("safety")),
-      final_approach_m_(params.Number("final_approach")),
-      mask_filter_(static_cast<int>(params.Integer("mask_median"))),
-      memory_(params.Number("safety_memory"), kMemoryRange),
-      servo_(Gains(params, context, frame_)),
-      min_hog_distance_(ProximityPixels(context.camera, frame_,
-                                        params.Number("min_subgoal"))),
-      lambda_stop_px_(ProximityPixels(context.camera, frame_,
-                                      params.Number("lambda_stop"))),
-      lambda_free_px_(
-          ProximityPixels(context.camera, frame_, params.Number("lambda0"))) {
-  governor_.horizon = params.Number("safety_horizon");
-  const auto row =
-      context.camera.RowOfGroundForward(params.Number("lookahead"));
+                                    config.footprint_margin)),
+      max_shift_(config.max_shift),
+      turn_rate_(config.turn_rate * context.robot.omega_max),
+      behind_hysteresis_(config.behind_hysteresis),
+      safety_(config.safety),
+      final_approach_m_(config.final_approach),
+      mask_filter_(config.mask.mask_median),
+      memory_(config.safety_memory, kMemoryRange),
+      servo_(Gains(config, context, frame_)),
+      min_hog_distance_(
+          ProximityPixels(context.camera, frame_, config.min_subgoal)),
+      lambda_stop_px_(
+          ProximityPixels(context.camera, frame_, config.lambda_stop)),
+      lambda_free_px_(ProximityPixels(context.camera, frame_, config.lambda0)) {
+  governor_.horizon = config.safety_horizon;
+  const auto row = context.camera.RowOfGroundForward(config.lookahead);
   lookahead_row_ = row ? static_cast<int>(std::floor(*row)) : 0;
 }
 

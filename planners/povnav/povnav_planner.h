@@ -10,6 +10,7 @@
 #include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/planning_frame.h"
+#include "planners/povnav/povnav_config.h"
 #include "planners/povnav/safety_governor.h"
 #include "planners/povnav/servo.h"
 #include "planners/vision/mask_filter.h"
@@ -20,20 +21,17 @@ namespace povbench {
 // (planners/povnav/*.h); see planners/povnav/README.md for the parameters
 // and the choices made where the paper is vague.
 //
-// Variants (parameter `variant`), for ablations:
-//   full        the paper's planner: Pareto set -> HOG -> visual path
-//   no_pareto   the HOG over all of I^N (every reachable navigable pixel)
-//   pog         steer straight at the POG (no HOG, no path)
-//   hog_direct  steer straight at the HOG, without the path
+// Variants (parameter `variant`, PovNavVariant) for ablations.
 class PovNavPlanner : public Planner {
  public:
-  enum class Variant { kFull, kNoPareto, kPog, kHogDirect };
+  using Config = PovNavConfig;
+  using Variant = PovNavVariant;
   // What the last tick did.
   enum class Mode { kStopped, kServo, kTurnToGoal, kBlocked };
 
-  PovNavPlanner(const ParamValues& params, const PlannerContext& context);
-
-  static std::vector<ParamSpec> Params();
+  // Throws ParamError when `config` does not validate.
+  PovNavPlanner(const Config& config, const PlannerContext& context);
+  static std::vector<VariantSpec> DefaultVariants();
 
   PlannerNeeds needs() const override;
   Action Act(const Observation& observation, PlannerTrace* trace) override;

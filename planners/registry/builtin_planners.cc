@@ -10,14 +10,22 @@ namespace povbench {
 
 namespace {
 
+// A planner T with a config struct T::Config (a ConfigTable) and its own
+// default variants: its specs come from the table and a default config,
+// its instances from the resolved values converted through the table.
 template <typename T>
 PlannerInfo Builtin(std::string type, std::string description) {
-  return {std::move(type), std::move(description), T::Params(),
+  using Config = typename T::Config;
+  return {std::move(type),
+          std::move(description),
+          Config::Table().Specs(),
           [](const ParamValues& values,
              const PlannerContext& context) -> std::unique_ptr<Planner> {
-            return std::make_unique<T>(values, context);
+            return std::make_unique<T>(Config::Table().FromJson(values.json()),
+                                       context);
           },
-          "built-in"};
+          "built-in",
+          T::DefaultVariants()};
 }
 
 }  // namespace

@@ -131,6 +131,7 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
     info.type = c->type;
     info.description = c->description ? c->description : "";
     info.origin = path;
+    info.default_variants = {{info.type}};
     for (size_t k = 0; k < c->param_count; ++k) {
       const PovbenchParam& p = c->params[k];
       info.params.push_back(ParamSpec::Number(p.name, p.default_value,

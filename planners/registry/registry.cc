@@ -8,6 +8,17 @@
 
 namespace povbench {
 
+std::vector<VariantSpec> PlannerInfo::DefaultVariants() const {
+  if (default_variants.empty()) {
+    return {{type}};
+  }
+  return default_variants;
+}
+
+std::string PlannerInfo::DefaultVariantName() const {
+  return DefaultVariants().front().name;
+}
+
 PlannerRegistry PlannerRegistry::WithBuiltins() {
   PlannerRegistry registry;
   for (PlannerInfo& info : BuiltinPlanners()) {

@@ -14,10 +14,21 @@ struct PlannerInfo {
   std::string type;
   std::string description;
   std::vector<ParamSpec> params;
+  // Takes values resolved against `params` (ResolveParams); throws
+  // ParamError when they do not make a valid config.
   std::function<std::unique_ptr<Planner>(const ParamValues&,
                                          const PlannerContext&)>
       create;
   std::string origin = "built-in";  // Or the plugin's path.
+  // The variants a suite made from a bare scenario file runs; the first
+  // names a suite's entries of this type that have no name. Empty: one
+  // variant named as the type, with the defaults.
+  std::vector<VariantSpec> default_variants;
+
+  // default_variants, or the one named as the type.
+  std::vector<VariantSpec> DefaultVariants() const;
+  // The name of a suite entry of this type without a name.
+  std::string DefaultVariantName() const;
 };
 
 // The planners a run can use, by type name: a value, not a global. Start

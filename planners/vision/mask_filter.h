@@ -2,7 +2,17 @@
 
 #include <opencv2/core.hpp>
 
+#include "planners/api/config_table.h"
+
 namespace povbench {
+
+// The mask filter's parameter, a fragment of the vision planners' configs
+// (ConfigTable::Include).
+struct MaskFilterConfig {
+  int mask_median = 0;  // px radius; 0: off, as published
+
+  static const ConfigTable<MaskFilterConfig>& Table();
+};
 
 // An optional clean-up of the navigability mask before the visual horizon
 // (povbench's addition; neither POVNav nor i-DWA as published filter it).

@@ -143,10 +143,10 @@ TEST(Dwa, ChoosesAmongThreeCandidates) {
   const double end_x = r * std::sin(0.6);
   const double end_y = r * (1 - std::cos(0.6));
   EXPECT_NEAR(
-      d.candidates[2].heading,
+      d.CriticValue(2, "heading"),
       1 - std::abs(std::atan2(2 - end_y, 5 - end_x) - 0.6) / std::numbers::pi,
       1e-9);
-  EXPECT_NEAR(d.candidates[1].heading,
+  EXPECT_NEAR(d.CriticValue(1, "heading"),
               1 - std::atan2(2.0, 4.0) / std::numbers::pi, 1e-9);
   EXPECT_EQ(d.best, 2);
   EXPECT_NEAR(d.action.omega, 0.3, 1e-12);
@@ -160,16 +160,16 @@ TEST(Dwa, ChoosesAmongThreeCandidates) {
   EXPECT_LT(d.candidates[2].clearance, d.candidates[1].clearance);
   // Scores by hand: each term over its sum across the three arcs.
   double sum_h = 0, sum_c = 0;
-  for (const Candidate& c : d.candidates) {
-    sum_h += c.heading;
-    sum_c += c.clearance;
+  for (size_t i = 0; i < d.candidates.size(); ++i) {
+    sum_h += d.CriticValue(i, "heading");
+    sum_c += d.candidates[i].clearance;
   }
   int expected = 0;
   double top = -1.0;
   for (int i = 0; i < 3; ++i) {
     const Candidate& c = d.candidates[i];
-    const double score =
-        c.heading / sum_h + 5.0 * c.clearance / sum_c + 1.0 / 3.0;
+    const double score = d.CriticValue(i, "heading") / sum_h +
+                         5.0 * c.clearance / sum_c + 1.0 / 3.0;
     EXPECT_NEAR(c.score, score, 1e-9);
     if (score > top) {
       top = score;

@@ -400,9 +400,8 @@ TEST(PovNav, ActsOnEveryBearingWithoutFaults) {
   const double corner = std::atan(320.0 / 480.0);
   for (const char* variant : {"full", "no_pareto", "pog", "hog_direct"}) {
     for (const cv::Mat& mask : masks) {
-      PovNavPlanner planner(ResolveParams(PovNavPlanner::Params(),
-                                          {{"variant", variant}}, "t", "p"),
-                            context);
+      PovNavPlanner planner(
+          PovNavConfig::Table().FromJson({{"variant", variant}}), context);
       for (double theta : {0.0, 10 * pi / 180, -10 * pi / 180, corner, -corner,
                            pi / 2, -pi / 2, 3 * pi / 4, -3 * pi / 4, pi, -pi}) {
         Observation o;
