@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "common/random.h"
-#include "world/scenario/semantic_classes.h"
 #include "povbench/build_info.h"
+#include "world/scenario/semantic_classes.h"
 #include "world/sensors/sensor_specs.h"
 #include <unistd.h>
 

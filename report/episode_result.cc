@@ -114,8 +114,7 @@ nlohmann::json MetricJson(const MetricDef& m, double value) {
   return value;
 }
 
-void ReadMetric(const nlohmann::json& j, const MetricDef& m,
-                EpisodeResult* r) {
+void ReadMetric(const nlohmann::json& j, const MetricDef& m, EpisodeResult* r) {
   const auto it = j.find(m.key);
   if (it == j.end() || it->is_null()) {
     return;  // Absent, or null for "none": the default stands.
@@ -152,8 +151,7 @@ std::vector<TrajectorySample> TrajectoryFromJson(const nlohmann::json& t) {
           "a trajectory sample is [t, x, y, yaw, v, omega]");
     }
     out.push_back({s[0].get<double>(), s[1].get<double>(), s[2].get<double>(),
-                   s[3].get<double>(), s[4].get<double>(),
-                   s[5].get<double>()});
+                   s[3].get<double>(), s[4].get<double>(), s[5].get<double>()});
   }
   return out;
 }
@@ -260,16 +258,16 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   r.outcome = OutcomeFromName(j["outcome"].get<std::string>());
   r.reason = j.value("reason", "");
   r.min_clearance_m = std::numeric_limits<double>::infinity();
-  std::set<std::string> known = {"scenario",       "pair",
-                                 "planner",        "outcome",
-                                 "reason",         "compute_ms",
-                                 "compute_cpu_ms", "compute_hist",
-                                 "compute_cpu_hist", "trajectory"};
+  std::set<std::string> known = {
+      "scenario",         "pair",       "planner",        "outcome",
+      "reason",           "compute_ms", "compute_cpu_ms", "compute_hist",
+      "compute_cpu_hist", "trajectory"};
   for (const MetricDef& m : EpisodeMetrics()) {
     known.insert(std::string(m.key));
     ReadMetric(j, m, &r);
   }
-  if (j.contains("compute_ms")) r.compute_ms = StatsFromJson(j["compute_ms"]);
+  if (j.contains("compute_ms"))
+    r.compute_ms = StatsFromJson(j["compute_ms"]);
   if (j.contains("compute_cpu_ms")) {
     r.compute_cpu_ms = StatsFromJson(j["compute_cpu_ms"]);
   }

@@ -52,9 +52,8 @@ namespace {
 
 // A metric may worsen by at most `limit` (in the direction the metric table
 // calls worse); a negative limit switches the check off.
-GateCheck CheckMetric(const MetricDef& m, const std::string& rule,
-                      double limit, const SummaryRow& was,
-                      const SummaryRow& now) {
+GateCheck CheckMetric(const MetricDef& m, const std::string& rule, double limit,
+                      const SummaryRow& was, const SummaryRow& now) {
   const bool higher = m.better == Better::kHigher;
   const double before = was.Metric(m.summary_key);
   const double after = now.Metric(m.summary_key);
@@ -63,8 +62,13 @@ GateCheck CheckMetric(const MetricDef& m, const std::string& rule,
     return m.decimals == 0 ? std::to_string(std::lround(x)) : Fixed(x, 3);
   };
   const bool ok = higher ? after >= bound - 1e-12 : after <= bound + 1e-12;
-  return {now.scenario, now.planner, rule, text(before), text(after),
-          (higher ? ">= " : "<= ") + text(bound), ok};
+  return {now.scenario,
+          now.planner,
+          rule,
+          text(before),
+          text(after),
+          (higher ? ">= " : "<= ") + text(bound),
+          ok};
 }
 
 // Paired success counts of a planner in one scenario (or all) between the

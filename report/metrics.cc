@@ -16,8 +16,7 @@ const MetricDef kMetrics[] = {
      "success weighted by path length, S l / max(p, l) (Anderson et al. "
      "2018)"},
     {"path_length_m", "m", &E::path_length_m, "path_length_common_m",
-     Pool::kMeanOverCommon, Better::kLower, "Path m (common)", 2,
-     Column::kCore,
+     Pool::kMeanOverCommon, Better::kLower, "Path m (common)", 2, Column::kCore,
      "distance driven by the body origin; summaries: mean over the pairs "
      "every planner completed"},
     {"optimal_length_m", "m", &E::optimal_length_m, "optimal_length_common_m",
@@ -48,8 +47,8 @@ const MetricDef kMetrics[] = {
      Better::kHigher, "BARN score", 3, Column::kWhenPresent,
      "the BARN challenge's score of one trial (scenarios with `barn`)"},
 
-    {"jerk_rms", "m/s^3", &E::jerk_rms, "jerk_rms", Pool::kMean,
-     Better::kLower, "", 2, Column::kNone,
+    {"jerk_rms", "m/s^3", &E::jerk_rms, "jerk_rms", Pool::kMean, Better::kLower,
+     "", 2, Column::kNone,
      "RMS linear jerk from the measured velocity at control ticks"},
     {"angular_jerk_rms", "rad/s^3", &E::angular_jerk_rms, "", Pool::kNone,
      Better::kLower, "", 2, Column::kNone,
@@ -91,7 +90,9 @@ std::string_view BetterName(Better better) {
 
 }  // namespace
 
-std::span<const MetricDef> EpisodeMetrics() { return kMetrics; }
+std::span<const MetricDef> EpisodeMetrics() {
+  return kMetrics;
+}
 
 const MetricDef* FindMetric(std::string_view key) {
   for (const MetricDef& m : kMetrics) {
@@ -105,9 +106,7 @@ const MetricDef* FindMetric(std::string_view key) {
 std::optional<double> MetricValue(const MetricDef& metric,
                                   const EpisodeResult& episode) {
   return std::visit(
-      [&](auto member) -> std::optional<double> {
-        return episode.*member;
-      },
+      [&](auto member) -> std::optional<double> { return episode.*member; },
       metric.member);
 }
 

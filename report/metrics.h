@@ -21,11 +21,11 @@ namespace povbench {
 
 // How a metric pools over the episodes of a (scenario, planner) row.
 enum class Pool {
-  kNone,              // Not summarised.
-  kMean,              // Mean over the episodes that have a value.
-  kMeanOverSuccess,   // Mean over the row's successes ("-" when none).
-  kMeanOverCommon,    // Mean over the pairs every planner completed.
-  kCountCollided,     // Episodes that ended in a collision.
+  kNone,             // Not summarised.
+  kMean,             // Mean over the episodes that have a value.
+  kMeanOverSuccess,  // Mean over the row's successes ("-" when none).
+  kMeanOverCommon,   // Mean over the pairs every planner completed.
+  kCountCollided,    // Episodes that ended in a collision.
 };
 
 enum class Better { kNone, kHigher, kLower };
@@ -38,13 +38,12 @@ enum class Column {
   kWhenPresent,  // Shown when any row has the value.
 };
 
-using MetricMember =
-    std::variant<double EpisodeResult::*, int EpisodeResult::*,
-                 std::optional<double> EpisodeResult::*>;
+using MetricMember = std::variant<double EpisodeResult::*, int EpisodeResult::*,
+                                  std::optional<double> EpisodeResult::*>;
 
 struct MetricDef {
-  std::string_view key;          // In episodes.
-  std::string_view unit;         // SI; "" for ratios and counts.
+  std::string_view key;   // In episodes.
+  std::string_view unit;  // SI; "" for ratios and counts.
   MetricMember member;
   std::string_view summary_key;  // In summary rows; "" when kNone.
   Pool pool = Pool::kNone;

@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +7,7 @@
 #include "common/json_node.h"
 #include "report/metrics.h"
 #include "report/report.h"
+#include <unistd.h>
 
 namespace povbench {
 

@@ -75,7 +75,8 @@ TEST(Run, ThreeShardsMergedEqualTheWholeRun) {
   ASSERT_EQ(m.summary.size(), whole.summary.size());
   for (size_t i = 0; i < m.summary.size(); ++i) {
     EXPECT_EQ(m.summary[i].successes, whole.summary[i].successes);
-    EXPECT_DOUBLE_EQ(m.summary[i].Metric("spl"), whole.summary[i].Metric("spl"));
+    EXPECT_DOUBLE_EQ(m.summary[i].Metric("spl"),
+                     whole.summary[i].Metric("spl"));
   }
 }
 

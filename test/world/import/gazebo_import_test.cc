@@ -447,8 +447,7 @@ TEST(Barn, EpisodesAndSummaryCarryTheScore) {
   const EpisodeResult e = testing::RunTestEpisode(s, Eigen::Vector3d(2, 5, 0),
                                                   Eigen::Vector2d(8, 5), "dwa");
   ASSERT_TRUE(e.barn_score.has_value());
-  EXPECT_DOUBLE_EQ(*e.barn_score,
-                   BarnScore(6.0, e.success(), e.time_s));
+  EXPECT_DOUBLE_EQ(*e.barn_score, BarnScore(6.0, e.success(), e.time_s));
 
   Report report;
   for (int pair = 0; pair < 2; ++pair) {
