@@ -5,6 +5,7 @@ add_library(povbench_common
   fixed_text.cc
   input_error.cc
   json_node.cc
+  read_file.cc
   random.cc)
 target_include_directories(povbench_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -1,11 +1,10 @@
 #include "common/json_node.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "common/input_error.h"
+#include "common/read_file.h"
 
 namespace povbench {
 namespace {
@@ -52,13 +51,7 @@ nlohmann::json ParseJsonText(const std::string& text, const std::string& file) {
 }
 
 nlohmann::json ParseJsonFile(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw InputError(file, "", "cannot open file");
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseJsonText(buffer.str(), file);
+  return ParseJsonText(ReadFile(file), file);
 }
 
 JsonNode::JsonNode(const nlohmann::json& value, std::string file,

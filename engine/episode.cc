@@ -14,25 +14,17 @@ namespace povbench {
 namespace {
 
 // Reference geometry for planners that ask for it, in the body frame.
-std::vector<ReferenceObstacle> ReferenceObstacles(const World& world,
-                                                  double radius) {
+std::vector<Shape> ReferenceObstacles(const World& world, double radius) {
   const Pose2 pose = world.robot_pose();
-  std::vector<ReferenceObstacle> out;
-  for (const ObstacleShape& s : world.ObstaclesNear(pose.xy(), radius)) {
-    ReferenceObstacle r;
-    r.is_circle = s.is_circle;
-    r.center = pose.Inverse(s.center);
-    r.radius = s.radius;
-    for (const Eigen::Vector2d& p : s.polygon) {
-      r.polygon.push_back(pose.Inverse(p));
-    }
-    out.push_back(std::move(r));
+  std::vector<Shape> out;
+  for (const ObstaclePiece& piece : world.ObstaclesNear(pose.xy(), radius)) {
+    out.push_back(piece.shape.InFrameOf(pose));
   }
   return out;
 }
 
 // Why an action is refused, or nullopt.
-std::optional<std::string> CheckAction(const Action& a, const RobotLimits& r) {
+std::optional<std::string> CheckAction(const Action& a, const RobotSpec& r) {
   if (!std::isfinite(a.v) || !std::isfinite(a.omega)) {
     return "the planner returned a non-finite action (v=" +
            std::to_string(a.v) + ", omega=" + std::to_string(a.omega) + ")";
@@ -98,13 +90,12 @@ EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
   Observation obs;
   obs.camera = &camera;
   obs.goal_tolerance = scenario.episodes.goal_tolerance;
-  obs.robot = {robot.footprint, robot.v_max, robot.omega_max, robot.a_max,
-               robot.alpha_max};
+  obs.robot = robot;
   const double control_dt = 1.0 / robot.control_rate;
   obs.dt = control_dt;
   const int steps_per_tick =
       static_cast<int>(std::lround(robot.physics_rate / robot.control_rate));
-  std::vector<ReferenceObstacle> reference;
+  std::vector<Shape> reference;
   PlannerTrace trace;
 
   std::vector<double> wall_ms, cpu_ms, v_series, omega_series;

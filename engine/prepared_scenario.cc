@@ -23,10 +23,8 @@ PreparedScenario PrepareScenario(const SuiteScenario& s, uint64_t suite_seed) {
 }
 
 PlannerContext MakePlannerContext(const Scenario& scenario) {
-  const RobotSpec& r = scenario.robot;
-  return {CameraModel(scenario.camera),
-          {r.footprint, r.v_max, r.omega_max, r.a_max, r.alpha_max},
-          1.0 / r.control_rate};
+  return {CameraModel(scenario.camera), scenario.robot,
+          1.0 / scenario.robot.control_rate};
 }
 
 EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,

@@ -15,14 +15,14 @@ nlohmann::json ScenarioGeometry(const Scenario& s,
   for (const Obstacle& o : s.obstacles) {
     nlohmann::json j = {{"class", std::string(ClassById(o.class_id).name)},
                         {"height", o.height}};
-    if (o.shape == ShapeKind::kCircle) {
+    if (o.shape.is_circle()) {
       j["shape"] = "circle";
-      j["center"] = point(o.center);
-      j["radius"] = o.radius;
+      j["center"] = point(o.shape.center());
+      j["radius"] = o.shape.radius();
     } else {
       j["shape"] = "polygon";
       j["points"] = nlohmann::json::array();
-      for (const Eigen::Vector2d& p : o.outline)
+      for (const Eigen::Vector2d& p : o.shape.outline())
         j["points"].push_back(point(p));
     }
     if (o.is_moving()) {

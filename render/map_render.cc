@@ -98,11 +98,14 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
       }
       cv::polylines(map, path, o.motion->loop, colour, 1, cv::LINE_AA);
     }
-    if (o.shape == ShapeKind::kCircle) {
-      cv::circle(map, px(o.center), std::max(1, static_cast<int>(o.radius * k)),
-                 colour, cv::FILLED, cv::LINE_AA);
+    const Shape& shape = o.shape;
+    if (shape.is_circle()) {
+      cv::circle(map, px(shape.center()),
+                 std::max(1, static_cast<int>(shape.radius() * k)), colour,
+                 cv::FILLED, cv::LINE_AA);
     } else {
-      cv::fillPoly(map, std::vector<std::vector<cv::Point>>{poly(o.outline)},
+      cv::fillPoly(map,
+                   std::vector<std::vector<cv::Point>>{poly(shape.outline())},
                    colour, cv::LINE_AA);
     }
   }

@@ -48,7 +48,7 @@ if(POVBENCH_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR}/planners/motion/*.cc
     ${PROJECT_SOURCE_DIR}/planners/api/params.cc
     ${PROJECT_SOURCE_DIR}/world/sensors/camera_model.cc
-    ${PROJECT_SOURCE_DIR}/world/geometry/geometry.cc)
+    ${PROJECT_SOURCE_DIR}/world/geometry/*.cc)
   add_executable(povbench-povnav-ubsan planners/povnav/povnav_stages_test.cc
     ${POVBENCH_UBSAN_SOURCES})
   target_include_directories(povbench-povnav-ubsan PRIVATE ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,8 @@
 # engine; the only folder that includes Box2D (in sim/ and sensors/).
 
 # Box2D-free pieces that planners may link: geometry and the camera model.
-add_library(povbench_geometry geometry/geometry.cc)
+add_library(povbench_geometry geometry/geometry.cc geometry/pose2.cc
+  geometry/robot_spec.cc geometry/shape.cc)
 target_include_directories(povbench_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_geometry PUBLIC Eigen3::Eigen)
 

@@ -5,27 +5,11 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "world/geometry/robot_spec.h"
+#include "world/geometry/shape.h"
 #include "world/sensors/camera_model.h"
 
 namespace povbench {
-
-// The robot's limits and shape, as every planner may know them.
-struct RobotLimits {
-  Eigen::Vector2d footprint{0.508, 0.430};  // Length (x) by width (y), m.
-  double v_max = 1.0;
-  double omega_max = 1.5;
-  double a_max = 1.0;
-  double alpha_max = 3.0;
-};
-
-// A piece of true obstacle geometry in the body frame, for reference
-// planners only (the full-knowledge DWA); vision planners never get it.
-struct ReferenceObstacle {
-  bool is_circle = true;
-  Eigen::Vector2d center = Eigen::Vector2d::Zero();
-  double radius = 0.0;
-  std::vector<Eigen::Vector2d> polygon;  // Convex, counter-clockwise.
-};
 
 // What a planner sees at one control tick (DESIGN.md section 5). Images
 // are filled only when the planner declares it needs them; they are views
@@ -42,9 +26,11 @@ struct Observation {
   double goal_tolerance = 0.5;
   double v = 0.0;      // Measured forward velocity, m/s.
   double omega = 0.0;  // Measured yaw rate, rad/s.
-  RobotLimits robot;
-  // Filled only for planners that declare `reference_obstacles`.
-  const std::vector<ReferenceObstacle>* reference_obstacles = nullptr;
+  RobotSpec robot;
+  // True obstacle geometry near the robot, in the body frame, for
+  // reference planners only (the full-knowledge DWA); vision planners never
+  // get it. Filled only for planners that declare `reference_obstacles`.
+  const std::vector<Shape>* reference_obstacles = nullptr;
 };
 
 // The command: forward velocity (m/s) and yaw rate (rad/s). The harness

@@ -25,7 +25,7 @@ struct PlannerNeeds {
 // control period.
 struct PlannerContext {
   CameraModel camera;
-  RobotLimits robot;
+  RobotSpec robot;
   double control_dt = 0.1;
 };
 

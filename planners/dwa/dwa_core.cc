@@ -8,8 +8,8 @@ namespace povbench::dwa {
 
 using Eigen::Vector2d;
 
-Window DynamicWindow(double v, double omega, const RobotLimits& robot,
-                     double dt, double v_min) {
+Window DynamicWindow(double v, double omega, const RobotSpec& robot, double dt,
+                     double v_min) {
   Window w;
   w.v_lo = std::max(v_min, v - robot.a_max * dt);
   w.v_hi = std::min(robot.v_max, v + robot.a_max * dt);
@@ -49,7 +49,7 @@ double Heading(const FootprintPose& end, const Vector2d& goal) {
 
 }  // namespace
 
-DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
+DwaDecision Decide(const DwaConfig& config, const RobotSpec& robot, double v,
                    double omega, double dt, const Vector2d& goal,
                    double goal_tolerance, const ObstacleField& field) {
   DwaDecision decision;

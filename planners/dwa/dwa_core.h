@@ -41,8 +41,8 @@ struct DwaConfig {
 struct Window {
   double v_lo, v_hi, omega_lo, omega_hi;
 };
-Window DynamicWindow(double v, double omega, const RobotLimits& robot,
-                     double dt, double v_min);
+Window DynamicWindow(double v, double omega, const RobotSpec& robot, double dt,
+                     double v_min);
 
 enum class Rejection { kNone, kCollision };
 
@@ -75,7 +75,7 @@ struct DwaDecision {
 // scale dominates and the weights trade like against like). With no
 // admissible arc the robot turns in place towards the side whose in-place
 // rotation keeps more clearance; at the goal it stops.
-DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
+DwaDecision Decide(const DwaConfig& config, const RobotSpec& robot, double v,
                    double omega, double dt, const Eigen::Vector2d& goal,
                    double goal_tolerance, const ObstacleField& field);
 

@@ -108,4 +108,12 @@ double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
   return best;
 }
 
+double FootprintShapeDistance(const FootprintPose& pose, double hx, double hy,
+                              const Shape& shape) {
+  return shape.is_circle()
+             ? FootprintCircleDistance(pose, hx, hy, shape.center(),
+                                       shape.radius())
+             : FootprintPolygonDistance(pose, hx, hy, shape.outline());
+}
+
 }  // namespace povbench::motion

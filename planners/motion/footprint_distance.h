@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "world/geometry/shape.h"
+
 namespace povbench::motion {
 
 // The robot's footprint: a rectangle of half extents (hx, hy) about the
@@ -28,5 +30,8 @@ double FootprintCircleDistance(const FootprintPose& pose, double hx, double hy,
                                const Eigen::Vector2d& center, double radius);
 double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
                                 const std::vector<Eigen::Vector2d>& polygon);
+// The one of the two above that the shape's kind calls for.
+double FootprintShapeDistance(const FootprintPose& pose, double hx, double hy,
+                              const Shape& shape);
 
 }  // namespace povbench::motion

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ranges>
 
 namespace povbench::motion {
 
@@ -77,6 +78,24 @@ void ArcBox(const std::vector<FootprintPose>& poses, double reach, Vector2d* lo,
   *hi += Vector2d(reach, reach);
 }
 
+// The least of `best` and the distances of the candidates `ids`, stopping
+// at the first contact (0): `skip(i, best)` tells a candidate that cannot
+// be nearer than the best so far, `distance(i)` measures one.
+template <typename Ids, typename Skip, typename Distance>
+double NearestUntilContact(const Ids& ids, double best, Skip skip,
+                           Distance distance) {
+  for (const auto i : ids) {
+    if (skip(i, best)) {
+      continue;
+    }
+    best = std::min(best, distance(i));
+    if (best == 0.0) {
+      break;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
@@ -107,20 +126,17 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   const double circumscribed = std::hypot(hx, hy);
   for (size_t k = 0; k < poses.size(); ++k) {
     const Vector2d at(poses[k].x, poses[k].y);
-    double best = cap;
-    for (int i : near_) {
-      // A point farther from the centre than the circumscribed radius plus
-      // the best so far cannot be nearer to the footprint.
-      if ((points_[i] - at).squaredNorm() >
-          (circumscribed + best) * (circumscribed + best)) {
-        continue;
-      }
-      best =
-          std::min(best, FootprintPointDistance(poses[k], hx, hy, points_[i]));
-      if (best == 0.0) {
-        break;
-      }
-    }
+    const double best = NearestUntilContact(
+        near_, cap,
+        [&](int i, double so_far) {
+          // A point farther from the centre than the circumscribed radius
+          // plus the best so far cannot be nearer to the footprint.
+          return (points_[i] - at).squaredNorm() >
+                 (circumscribed + so_far) * (circumscribed + so_far);
+        },
+        [&](int i) {
+          return FootprintPointDistance(poses[k], hx, hy, points_[i]);
+        });
     (*out)[k] = best;
     if (best == 0.0) {
       return static_cast<int>(k);
@@ -129,25 +145,10 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   return -1;
 }
 
-ShapeObstacleField::ShapeObstacleField(std::vector<ReferenceObstacle> shapes)
+ShapeObstacleField::ShapeObstacleField(std::vector<Shape> shapes)
     : shapes_(std::move(shapes)) {
-  for (const ReferenceObstacle& s : shapes_) {
-    if (s.is_circle) {
-      centres_.push_back(s.center);
-      radii_.push_back(s.radius);
-      continue;
-    }
-    Vector2d c = Vector2d::Zero();
-    for (const Vector2d& p : s.polygon) {
-      c += p;
-    }
-    c /= static_cast<double>(std::max<size_t>(1, s.polygon.size()));
-    double r = 0.0;
-    for (const Vector2d& p : s.polygon) {
-      r = std::max(r, (p - c).norm());
-    }
-    centres_.push_back(c);
-    radii_.push_back(r);
+  for (const Shape& s : shapes_) {
+    bounds_.push_back(s.BoundingCircle());
   }
 }
 
@@ -155,21 +156,14 @@ double ShapeObstacleField::Clearance(const FootprintPose& pose, double hx,
                                      double hy, double cap) const {
   const double reach = std::hypot(hx, hy) + cap;
   const Vector2d at(pose.x, pose.y);
-  double best = cap;
-  for (size_t i = 0; i < shapes_.size(); ++i) {
-    if ((centres_[i] - at).norm() - radii_[i] > reach) {
-      continue;
-    }
-    const ReferenceObstacle& s = shapes_[i];
-    const double d =
-        s.is_circle ? FootprintCircleDistance(pose, hx, hy, s.center, s.radius)
-                    : FootprintPolygonDistance(pose, hx, hy, s.polygon);
-    best = std::min(best, d);
-    if (best == 0.0) {
-      return 0.0;
-    }
-  }
-  return best;
+  return NearestUntilContact(
+      std::views::iota(size_t{0}, shapes_.size()), cap,
+      [&](size_t i, double) {
+        return (bounds_[i].center - at).norm() - bounds_[i].radius > reach;
+      },
+      [&](size_t i) {
+        return FootprintShapeDistance(pose, hx, hy, shapes_[i]);
+      });
 }
 
 int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
@@ -184,8 +178,8 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   ArcBox(poses, circumscribed + cap, &lo, &hi);
   near_.clear();
   for (size_t i = 0; i < shapes_.size(); ++i) {
-    const Vector2d& c = centres_[i];
-    const double r = radii_[i];
+    const Vector2d& c = bounds_[i].center;
+    const double r = bounds_[i].radius;
     if (c.x() + r >= lo.x() && c.x() - r <= hi.x() && c.y() + r >= lo.y() &&
         c.y() - r <= hi.y()) {
       near_.push_back(static_cast<int>(i));
@@ -193,22 +187,18 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   }
   for (size_t k = 0; k < poses.size(); ++k) {
     const Vector2d at(poses[k].x, poses[k].y);
-    double best = cap;
-    for (int i : near_) {
-      // The bounding circles give a lower bound; skip what cannot be nearer.
-      if ((centres_[i] - at).norm() - radii_[i] - circumscribed >= best) {
-        continue;
-      }
-      const ReferenceObstacle& s = shapes_[i];
-      best = std::min(
-          best,
-          s.is_circle
-              ? FootprintCircleDistance(poses[k], hx, hy, s.center, s.radius)
-              : FootprintPolygonDistance(poses[k], hx, hy, s.polygon));
-      if (best == 0.0) {
-        break;
-      }
-    }
+    const double best = NearestUntilContact(
+        near_, cap,
+        [&](int i, double so_far) {
+          // The bounding circles give a lower bound; skip what cannot be
+          // nearer.
+          return (bounds_[i].center - at).norm() - bounds_[i].radius -
+                     circumscribed >=
+                 so_far;
+        },
+        [&](int i) {
+          return FootprintShapeDistance(poses[k], hx, hy, shapes_[i]);
+        });
     (*out)[k] = best;
     if (best == 0.0) {
       return static_cast<int>(k);

@@ -56,7 +56,7 @@ class PointObstacleField : public ObstacleField {
 // True obstacle geometry (circles and convex polygons).
 class ShapeObstacleField : public ObstacleField {
  public:
-  explicit ShapeObstacleField(std::vector<ReferenceObstacle> shapes);
+  explicit ShapeObstacleField(std::vector<Shape> shapes);
 
   double Clearance(const FootprintPose& pose, double hx, double hy,
                    double cap) const override;
@@ -65,10 +65,9 @@ class ShapeObstacleField : public ObstacleField {
   bool empty() const override { return shapes_.empty(); }
 
  private:
-  std::vector<ReferenceObstacle> shapes_;
-  std::vector<Eigen::Vector2d> centres_;  // Bounding circles, for pruning.
-  std::vector<double> radii_;
-  mutable std::vector<int> near_;  // Scratch for Clearances().
+  std::vector<Shape> shapes_;
+  std::vector<Shape::Circle> bounds_;  // Bounding circles, for pruning.
+  mutable std::vector<int> near_;      // Scratch for Clearances().
 };
 
 }  // namespace povbench::motion

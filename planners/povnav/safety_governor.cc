@@ -31,7 +31,7 @@ constexpr double kCreepFraction = 0.25;
 
 GovernedAction GovernCommand(const Action& desired,
                              const motion::ObstacleField& obstacles,
-                             const RobotLimits& robot, double control_dt,
+                             const RobotSpec& robot, double control_dt,
                              const GovernorConfig& config) {
   const double hx = 0.5 * robot.footprint.x() + config.margin;
   const double hy = 0.5 * robot.footprint.y() + config.margin;

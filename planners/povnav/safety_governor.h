@@ -42,7 +42,7 @@ struct GovernedAction {
 
 GovernedAction GovernCommand(const Action& desired,
                              const motion::ObstacleField& obstacles,
-                             const RobotLimits& robot, double control_dt,
+                             const RobotSpec& robot, double control_dt,
                              const GovernorConfig& config);
 
 }  // namespace povbench::povnav

@@ -16,7 +16,7 @@ void DwaFullAct(benchmark::State& state) {
   const PlannerInfo& info = registry.Get("dwa", "bench", "type");
   const ParamValues values = ResolveParams(info.params, {}, "bench", "params");
   struct Case {
-    std::vector<ReferenceObstacle> obstacles;
+    std::vector<Shape> obstacles;
     Observation observation;
   };
   std::vector<Case> cases;
@@ -25,14 +25,8 @@ void DwaFullAct(benchmark::State& state) {
       const World& world = *scene.worlds[i];
       const Pose2 pose = world.robot_pose();
       Case c;
-      for (const ObstacleShape& s : world.ObstaclesNear(pose.xy(), 6.0)) {
-        ReferenceObstacle r;
-        r.is_circle = s.is_circle;
-        r.center = pose.Inverse(s.center);
-        r.radius = s.radius;
-        for (const auto& p : s.polygon)
-          r.polygon.push_back(pose.Inverse(p));
-        c.obstacles.push_back(std::move(r));
+      for (const ObstaclePiece& piece : world.ObstaclesNear(pose.xy(), 6.0)) {
+        c.obstacles.push_back(piece.shape.InFrameOf(pose));
       }
       c.observation.goal_body = pose.Inverse(scene.goals[i]);
       c.observation.v = 0.5;
@@ -41,7 +35,7 @@ void DwaFullAct(benchmark::State& state) {
   }
   for (Case& c : cases)
     c.observation.reference_obstacles = &c.obstacles;
-  const PlannerContext context{CameraModel{CameraSpec{}}, RobotLimits{}, 0.1};
+  const PlannerContext context{CameraModel{CameraSpec{}}, RobotSpec{}, 0.1};
   auto planner = info.create(values, context);
   size_t i = 0;
   for (auto _ : state) {

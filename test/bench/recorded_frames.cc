@@ -10,8 +10,7 @@ RecordedFrames RecordFrames(const std::vector<std::string>& envs, int per_env) {
   for (const std::string& env : envs) {
     BenchScene scene = LoadBenchScene(env, per_env);
     out.camera = CameraModel(scene.scenario.camera);
-    const RobotSpec& r = scene.scenario.robot;
-    out.robot = {r.footprint, r.v_max, r.omega_max, r.a_max, r.alpha_max};
+    out.robot = scene.scenario.robot;
     CameraRenderer renderer(out.camera);
     for (size_t i = 0; i < scene.worlds.size(); ++i) {
       CameraFrame frame;

@@ -22,7 +22,7 @@ struct RecordedFrame {
 
 struct RecordedFrames {
   CameraModel camera;
-  RobotLimits robot;
+  RobotSpec robot;
   std::vector<RecordedFrame> frames;
 };
 

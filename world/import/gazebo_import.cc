@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iterator>
 #include <limits>
@@ -17,6 +16,7 @@
 #include <pugixml.hpp>
 
 #include "common/input_error.h"
+#include "common/read_file.h"
 #include "world/geometry/geometry.h"
 #include "world/scenario/scenario.h"
 
@@ -33,21 +33,14 @@ namespace {
 // worlds saved by Gazebo carry rounding noise such as "0 -0 0".
 constexpr double kUprightCosine = 1.0 - 1e-6;
 
+// A world or .npy file's bytes; a missing file (or a directory) is "no
+// such file", which tells the user more than "cannot open file".
 std::string ReadWholeFile(const std::string& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
     throw InputError(file, "", "no such file");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw InputError(file, "", "cannot read the file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) {
-    throw InputError(file, "", "cannot read the file");
-  }
-  return text.str();
+  return ReadFile(file);
 }
 
 // Values in the written scenario are rounded to micrometres (and

@@ -89,138 +89,187 @@ double DrawBound(const GeneratedClass& c, Rng& rng, double* side_a,
   return 0.5 * std::hypot(*side_a, *side_b);
 }
 
-}  // namespace
+// One drawn obstacle before its place: its class and bounding radius (and
+// box sides).
+struct Draw {
+  size_t kind = 0;
+  double bound = 0.0;
+  double side_a = 0.0;
+  double side_b = 0.0;
+};
 
-std::vector<Obstacle> GeneratePoissonDisk(
-    const PoissonDiskSpec& spec, const std::vector<Obstacle>& existing) {
-  Rng rng(DeriveSeed(spec.seed, {HashString("poisson_disk")}));
-  const double gap = spec.min_gap;
-
-  double max_bound = 0.0;
-  for (const GeneratedClass& c : spec.classes) {
-    max_bound =
-        std::max(max_bound, c.shape == ShapeKind::kCircle
-                                ? c.radius.y()
-                                : 0.5 * std::sqrt(2.0) * c.box_side.y());
-  }
-  std::vector<Candidate> placed;
-  CenterGrid grid(spec.region_min, spec.region_max,
-                  std::max(2.0 * max_bound + gap, 0.1));
-
-  // Existing obstacles that reach into the region constrain the packing.
-  std::vector<const Obstacle*> fixed;
-  for (const Obstacle& o : existing) {
-    if (!o.is_moving()) {
-      fixed.push_back(&o);
+// One run of the generator: the random stream, the placed obstacles and
+// their grid. The stream's draws come in a fixed order (kind, size, then
+// place; heights and yaws last), which the scenarios' layouts depend on.
+class Packer {
+ public:
+  Packer(const PoissonDiskSpec& spec, const std::vector<Obstacle>& existing)
+      : spec_(spec),
+        rng_(DeriveSeed(spec.seed, {HashString("poisson_disk")})),
+        gap_(spec.min_gap),
+        max_bound_(MaxBound(spec)),
+        grid_(spec.region_min, spec.region_max,
+              std::max(2.0 * max_bound_ + gap_, 0.1)) {
+    // Existing obstacles that reach into the region constrain the packing.
+    for (const Obstacle& o : existing) {
+      if (!o.is_moving()) {
+        fixed_.push_back(&o);
+      }
     }
   }
 
-  auto fits = [&](const Vector2d& p, double bound) {
-    if (p.x() - bound < spec.region_min.x() ||
-        p.x() + bound > spec.region_max.x() ||
-        p.y() - bound < spec.region_min.y() ||
-        p.y() + bound > spec.region_max.y()) {
+  // Seeds the front at a random spot that fits.
+  void SeedFront() {
+    for (int tries = 0; tries < 1000 && placed_.empty(); ++tries) {
+      const Draw d = DrawOne();
+      if (TryPlace(RandomInRegion(), d)) {
+        active_.push_back(0);
+      }
+    }
+  }
+
+  // Bridson's front: candidates in the annulus [gap, 2 gap] beyond a
+  // random active obstacle's edge; one that finds no place leaves it.
+  void GrowFront() {
+    while (!active_.empty() && !Full()) {
+      const size_t slot = static_cast<size_t>(
+          rng_.UniformInt(static_cast<int>(active_.size())));
+      const Candidate parent = placed_[active_[slot]];
+      bool found = false;
+      for (int k = 0; k < spec_.attempts && !found; ++k) {
+        const Draw d = DrawOne();
+        const double r = parent.bound + d.bound + gap_ * (1.0 + rng_.Uniform());
+        const double angle = 2.0 * std::numbers::pi * rng_.Uniform();
+        const Vector2d p =
+            parent.center + r * Vector2d(std::cos(angle), std::sin(angle));
+        if (TryPlace(p, d)) {
+          active_.push_back(placed_.size() - 1);
+          found = true;
+        }
+      }
+      if (!found) {
+        active_[slot] = active_.back();
+        active_.pop_back();
+      }
+    }
+  }
+
+  // Random darts fill what the front missed.
+  void ThrowDarts() {
+    for (int dart = 0; dart < spec_.fill_darts && !Full(); ++dart) {
+      const Draw d = DrawOne();
+      TryPlace(RandomInRegion(), d);
+    }
+  }
+
+  std::vector<Obstacle> MakeObstacles() {
+    std::vector<Obstacle> out;
+    out.reserve(placed_.size());
+    for (size_t i = 0; i < placed_.size(); ++i) {
+      const GeneratedClass& c = spec_.classes[placed_[i].kind];
+      Obstacle o;
+      o.class_id = c.class_id;
+      // The height is drawn before the yaw: keep the order of the draws.
+      o.height =
+          rng_.Uniform(c.height.x(), std::nextafter(c.height.y(), INFINITY));
+      if (c.shape == ShapeKind::kCircle) {
+        o.shape = Shape::MakeCircle(placed_[i].center, placed_[i].bound);
+      } else {
+        const double yaw = rng_.Uniform(-std::numbers::pi, std::numbers::pi);
+        o.shape = Shape::MakeBox(placed_[i].center,
+                                 Vector2d(sides_a_[i], sides_b_[i]), yaw);
+      }
+      out.push_back(std::move(o));
+    }
+    return out;
+  }
+
+ private:
+  static double MaxBound(const PoissonDiskSpec& spec) {
+    double max_bound = 0.0;
+    for (const GeneratedClass& c : spec.classes) {
+      max_bound =
+          std::max(max_bound, c.shape == ShapeKind::kCircle
+                                  ? c.radius.y()
+                                  : 0.5 * std::sqrt(2.0) * c.box_side.y());
+    }
+    return max_bound;
+  }
+
+  bool Full() const {
+    return placed_.size() >= static_cast<size_t>(spec_.max_count);
+  }
+
+  Draw DrawOne() {
+    Draw d;
+    d.kind = PickKind(spec_.classes, rng_);
+    d.bound = DrawBound(spec_.classes[d.kind], rng_, &d.side_a, &d.side_b);
+    return d;
+  }
+
+  // Kept as one constructor call, as it always was: the order in which a
+  // compiler evaluates the two draws is its own, and the layouts depend on
+  // it.
+  Vector2d RandomInRegion() {
+    return Vector2d(rng_.Uniform(spec_.region_min.x(), spec_.region_max.x()),
+                    rng_.Uniform(spec_.region_min.y(), spec_.region_max.y()));
+  }
+
+  bool Fits(const Vector2d& p, double bound) const {
+    if (p.x() - bound < spec_.region_min.x() ||
+        p.x() + bound > spec_.region_max.x() ||
+        p.y() - bound < spec_.region_min.y() ||
+        p.y() + bound > spec_.region_max.y()) {
       return false;
     }
-    for (const Obstacle* o : fixed) {
-      if (o->DistanceTo(p) - bound < gap) {
+    for (const Obstacle* o : fixed_) {
+      if (o->shape.DistanceTo(p) - bound < gap_) {
         return false;
       }
     }
     bool ok = true;
-    grid.ForEachNear(p, bound + max_bound + gap, [&](size_t id) {
-      const Candidate& q = placed[id];
-      if ((q.center - p).norm() - q.bound - bound < gap) {
+    grid_.ForEachNear(p, bound + max_bound_ + gap_, [&](size_t id) {
+      const Candidate& q = placed_[id];
+      if ((q.center - p).norm() - q.bound - bound < gap_) {
         ok = false;
       }
       return ok;
     });
     return ok;
-  };
-
-  std::vector<Obstacle> out;
-  std::vector<double> sides_a, sides_b;
-  auto place = [&](const Vector2d& p, double bound, size_t kind, double a,
-                   double b) {
-    grid.Insert(p, placed.size());
-    placed.push_back({p, bound, kind});
-    sides_a.push_back(a);
-    sides_b.push_back(b);
-  };
-
-  // Seed the front at a random spot that fits.
-  std::vector<size_t> active;
-  for (int tries = 0; tries < 1000 && placed.empty(); ++tries) {
-    const size_t kind = PickKind(spec.classes, rng);
-    double a = 0.0, b = 0.0;
-    const double bound = DrawBound(spec.classes[kind], rng, &a, &b);
-    const Vector2d p(rng.Uniform(spec.region_min.x(), spec.region_max.x()),
-                     rng.Uniform(spec.region_min.y(), spec.region_max.y()));
-    if (fits(p, bound)) {
-      place(p, bound, kind, a, b);
-      active.push_back(0);
-    }
   }
 
-  while (!active.empty() &&
-         placed.size() < static_cast<size_t>(spec.max_count)) {
-    const size_t slot =
-        static_cast<size_t>(rng.UniformInt(static_cast<int>(active.size())));
-    const Candidate parent = placed[active[slot]];
-    bool found = false;
-    for (int k = 0; k < spec.attempts; ++k) {
-      const size_t kind = PickKind(spec.classes, rng);
-      double a = 0.0, b = 0.0;
-      const double bound = DrawBound(spec.classes[kind], rng, &a, &b);
-      const double r = parent.bound + bound + gap * (1.0 + rng.Uniform());
-      const double angle = 2.0 * std::numbers::pi * rng.Uniform();
-      const Vector2d p =
-          parent.center + r * Vector2d(std::cos(angle), std::sin(angle));
-      if (fits(p, bound)) {
-        place(p, bound, kind, a, b);
-        active.push_back(placed.size() - 1);
-        found = true;
-        break;
-      }
+  // Places the drawn obstacle at p if it fits there.
+  bool TryPlace(const Vector2d& p, const Draw& d) {
+    if (!Fits(p, d.bound)) {
+      return false;
     }
-    if (!found) {
-      active[slot] = active.back();
-      active.pop_back();
-    }
+    grid_.Insert(p, placed_.size());
+    placed_.push_back({p, d.bound, d.kind});
+    sides_a_.push_back(d.side_a);
+    sides_b_.push_back(d.side_b);
+    return true;
   }
 
-  for (int dart = 0; dart < spec.fill_darts &&
-                     placed.size() < static_cast<size_t>(spec.max_count);
-       ++dart) {
-    const size_t kind = PickKind(spec.classes, rng);
-    double a = 0.0, b = 0.0;
-    const double bound = DrawBound(spec.classes[kind], rng, &a, &b);
-    const Vector2d p(rng.Uniform(spec.region_min.x(), spec.region_max.x()),
-                     rng.Uniform(spec.region_min.y(), spec.region_max.y()));
-    if (fits(p, bound)) {
-      place(p, bound, kind, a, b);
-    }
-  }
+  const PoissonDiskSpec& spec_;
+  Rng rng_;
+  double gap_;
+  double max_bound_;
+  CenterGrid grid_;
+  std::vector<const Obstacle*> fixed_;
+  std::vector<Candidate> placed_;
+  std::vector<double> sides_a_, sides_b_;
+  std::vector<size_t> active_;
+};
 
-  out.reserve(placed.size());
-  for (size_t i = 0; i < placed.size(); ++i) {
-    const GeneratedClass& c = spec.classes[placed[i].kind];
-    Obstacle o;
-    o.shape = c.shape;
-    o.center = placed[i].center;
-    o.class_id = c.class_id;
-    o.height =
-        rng.Uniform(c.height.x(), std::nextafter(c.height.y(), INFINITY));
-    if (c.shape == ShapeKind::kCircle) {
-      o.radius = placed[i].bound;
-    } else {
-      o.size = Vector2d(sides_a[i], sides_b[i]);
-      o.yaw = rng.Uniform(-std::numbers::pi, std::numbers::pi);
-      o.outline = BoxCorners(o.center, o.size, o.yaw);
-    }
-    out.push_back(std::move(o));
-  }
-  return out;
+}  // namespace
+
+std::vector<Obstacle> GeneratePoissonDisk(
+    const PoissonDiskSpec& spec, const std::vector<Obstacle>& existing) {
+  Packer packer(spec, existing);
+  packer.SeedFront();
+  packer.GrowFront();
+  packer.ThrowDarts();
+  return packer.MakeObstacles();
 }
 
 }  // namespace povbench

@@ -9,6 +9,10 @@
 
 namespace povbench {
 
+// What a generator places: a spec of what to draw, not a shape (the drawn
+// obstacle's Shape is a circle or a box polygon).
+enum class ShapeKind { kCircle, kBox };
+
 // One kind of obstacle a generator places: a circle of radius in `radius`
 // or a box with sides in `box_side` (random yaw), of height in `height`.
 struct GeneratedClass {

@@ -14,44 +14,6 @@ namespace povbench {
 
 using Eigen::Vector2d;
 
-double Obstacle::DistanceTo(const Vector2d& p) const {
-  if (shape == ShapeKind::kCircle) {
-    return std::max(0.0, (p - center).norm() - radius);
-  }
-  return PointPolygonDistance(p, outline);
-}
-
-Vector2d Obstacle::Centroid() const {
-  if (shape != ShapeKind::kPolygon) {
-    return center;
-  }
-  Vector2d sum = Vector2d::Zero();
-  for (const Vector2d& q : outline) {
-    sum += q;
-  }
-  return sum / static_cast<double>(outline.size());
-}
-
-double Obstacle::BoundingRadius() const {
-  if (shape == ShapeKind::kCircle) {
-    return radius;
-  }
-  const Vector2d c = Centroid();
-  double r = 0.0;
-  for (const Vector2d& q : outline) {
-    r = std::max(r, (q - c).norm());
-  }
-  return r;
-}
-
-double RobotSpec::InscribedRadius() const {
-  return 0.5 * std::min(footprint.x(), footprint.y());
-}
-
-double RobotSpec::CircumscribedRadius() const {
-  return 0.5 * footprint.norm();
-}
-
 bool Scenario::Contains(const Vector2d& p, double margin) const {
   return p.x() >= margin && p.y() >= margin &&
          p.x() <= arena_size.x() - margin && p.y() <= arena_size.y() - margin;
@@ -66,7 +28,7 @@ double Scenario::StaticClearance(const Vector2d& p) const {
   }
   for (const Obstacle& o : obstacles) {
     if (!o.is_moving()) {
-      best = std::min(best, o.DistanceTo(p));
+      best = std::min(best, o.shape.DistanceTo(p));
     }
   }
   return best;
@@ -117,6 +79,19 @@ double NonNegative(const JsonNode& node) {
   return x;
 }
 
+// Optional keys: `*x` keeps its default unless `key` is present.
+void ReadPositive(const JsonNode& node, std::string_view key, double* x) {
+  if (node.Has(key)) {
+    *x = Positive(node.At(key));
+  }
+}
+
+void ReadNonNegative(const JsonNode& node, std::string_view key, double* x) {
+  if (node.Has(key)) {
+    *x = NonNegative(node.At(key));
+  }
+}
+
 Vector2d PositiveRange(const JsonNode& node) {
   const Vector2d r = node.Range();
   if (!(r.x() > 0.0)) {
@@ -152,15 +127,6 @@ void ExpectInsideArena(const Scenario& s, const JsonNode& node,
   }
 }
 
-// Points standing for the shape, for the inside-the-arena check.
-Polygon ExtentPoints(const Obstacle& o) {
-  if (o.shape != ShapeKind::kCircle) {
-    return o.outline;
-  }
-  return {o.center + Vector2d(o.radius, 0), o.center - Vector2d(o.radius, 0),
-          o.center + Vector2d(0, o.radius), o.center - Vector2d(0, o.radius)};
-}
-
 Motion ReadMotion(const JsonNode& node, const Scenario& s) {
   node.ExpectOnlyKeys({"waypoints", "speed", "loop"});
   Motion m;
@@ -182,30 +148,25 @@ Obstacle ReadObstacle(const JsonNode& node, const Scenario& s) {
   o.source = node.path();
   const std::string shape = node.At("shape").String();
   if (shape == "circle") {
-    o.shape = ShapeKind::kCircle;
-    o.center = node.At("center").Vec2();
-    o.radius = Positive(node.At("radius"));
+    const Vector2d center = node.At("center").Vec2();
+    o.shape = Shape::MakeCircle(center, Positive(node.At("radius")));
   } else if (shape == "box") {
-    o.shape = ShapeKind::kBox;
-    o.center = node.At("center").Vec2();
+    const Vector2d center = node.At("center").Vec2();
     const JsonNode size = node.At("size");
-    o.size = size.Vec2();
-    if (!(o.size.x() > 0.0 && o.size.y() > 0.0)) {
+    const Vector2d sides = size.Vec2();
+    if (!(sides.x() > 0.0 && sides.y() > 0.0)) {
       size.Fail("box sides must be > 0");
     }
-    o.yaw = node.NumberOr("yaw", 0.0);
-    o.outline = BoxCorners(o.center, o.size, o.yaw);
+    o.shape = Shape::MakeBox(center, sides, node.NumberOr("yaw", 0.0));
   } else if (shape == "polygon") {
-    o.shape = ShapeKind::kPolygon;
-    o.outline = ReadSimplePolygon(node.At("points"));
-    o.center = o.Centroid();
+    o.shape = Shape::MakePolygon(ReadSimplePolygon(node.At("points")));
   } else {
     node.At("shape").Fail("unknown shape \"" + shape +
                           "\" (known: circle, box, polygon)");
   }
   o.height = Positive(node.At("height"));
   o.class_id = ReadClassId(node.At("class"));
-  ExpectInsideArena(s, node, ExtentPoints(o), "the obstacle");
+  ExpectInsideArena(s, node, o.shape.ExtentPoints(), "the obstacle");
   if (node.Has("motion")) {
     o.motion = ReadMotion(node.At("motion"), s);
   }
@@ -227,9 +188,7 @@ GeneratedClass ReadGeneratedClass(const JsonNode& node) {
                           shape + "\"");
   }
   c.height = PositiveRange(node.At("height"));
-  if (node.Has("weight")) {
-    c.weight = Positive(node.At("weight"));
-  }
+  ReadPositive(node, "weight", &c.weight);
   return c;
 }
 
@@ -303,20 +262,13 @@ void ReadEpisodes(const JsonNode& node, EpisodeSpec* e) {
     }
     e->seed = static_cast<uint64_t>(seed);
   }
-  if (node.Has("min_distance"))
-    e->min_distance = NonNegative(node.At("min_distance"));
-  if (node.Has("max_distance"))
-    e->max_distance = Positive(node.At("max_distance"));
-  if (node.Has("clearance"))
-    e->clearance = NonNegative(node.At("clearance"));
-  if (node.Has("time_limit"))
-    e->time_limit = Positive(node.At("time_limit"));
-  if (node.Has("goal_tolerance"))
-    e->goal_tolerance = Positive(node.At("goal_tolerance"));
-  if (node.Has("stuck_window"))
-    e->stuck_window = Positive(node.At("stuck_window"));
-  if (node.Has("stuck_progress"))
-    e->stuck_progress = NonNegative(node.At("stuck_progress"));
+  ReadNonNegative(node, "min_distance", &e->min_distance);
+  ReadPositive(node, "max_distance", &e->max_distance);
+  ReadNonNegative(node, "clearance", &e->clearance);
+  ReadPositive(node, "time_limit", &e->time_limit);
+  ReadPositive(node, "goal_tolerance", &e->goal_tolerance);
+  ReadPositive(node, "stuck_window", &e->stuck_window);
+  ReadNonNegative(node, "stuck_progress", &e->stuck_progress);
   if (e->min_distance > e->max_distance) {
     node.Fail("min_distance exceeds max_distance");
   }
@@ -332,18 +284,12 @@ void ReadRobot(const JsonNode& node, RobotSpec* r) {
       f.Fail("footprint sides must be > 0");
     }
   }
-  if (node.Has("v_max"))
-    r->v_max = Positive(node.At("v_max"));
-  if (node.Has("omega_max"))
-    r->omega_max = Positive(node.At("omega_max"));
-  if (node.Has("a_max"))
-    r->a_max = Positive(node.At("a_max"));
-  if (node.Has("alpha_max"))
-    r->alpha_max = Positive(node.At("alpha_max"));
-  if (node.Has("physics_rate"))
-    r->physics_rate = Positive(node.At("physics_rate"));
-  if (node.Has("control_rate"))
-    r->control_rate = Positive(node.At("control_rate"));
+  ReadPositive(node, "v_max", &r->v_max);
+  ReadPositive(node, "omega_max", &r->omega_max);
+  ReadPositive(node, "a_max", &r->a_max);
+  ReadPositive(node, "alpha_max", &r->alpha_max);
+  ReadPositive(node, "physics_rate", &r->physics_rate);
+  ReadPositive(node, "control_rate", &r->control_rate);
   const double ratio = r->physics_rate / r->control_rate;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9) {
     node.Fail("physics_rate must be a whole multiple of control_rate");
@@ -357,10 +303,8 @@ void ReadCamera(const JsonNode& node, CameraSpec* c) {
   c->width = node.IntOr("width", c->width);
   c->height = node.IntOr("height", c->height);
   c->hfov_deg = node.NumberOr("hfov_deg", c->hfov_deg);
-  if (node.Has("fx"))
-    c->fx = Positive(node.At("fx"));
-  if (node.Has("fy"))
-    c->fy = Positive(node.At("fy"));
+  ReadPositive(node, "fx", &c->fx);
+  ReadPositive(node, "fy", &c->fy);
   if (node.Has("cx"))
     c->cx = node.At("cx").Number();
   if (node.Has("cy"))
@@ -426,17 +370,7 @@ const Obstacle* FootprintOverlap(const Scenario& s, const Eigen::Vector3d& pose,
     if (o.is_moving()) {
       continue;
     }
-    bool overlap = false;
-    if (o.shape == ShapeKind::kCircle) {
-      overlap = PointPolygonDistance(o.center, footprint) < o.radius;
-    } else {
-      for (size_t i = 0; i < footprint.size() && !overlap; ++i) {
-        overlap = SegmentPolygonDistance(footprint[i],
-                                         footprint[(i + 1) % footprint.size()],
-                                         o.outline) <= 0.0;
-      }
-      overlap = overlap || PointInPolygon(o.outline[0], footprint);
-    }
+    const bool overlap = o.shape.Overlaps(footprint);
     if (overlap) {
       return &o;
     }
@@ -472,10 +406,8 @@ Scenario ParseScenario(const nlohmann::json& document,
     size.Fail("arena sides must be > 0");
   }
   s.walls = arena.BoolOr("walls", true);
-  if (arena.Has("wall_height"))
-    s.wall_height = Positive(arena.At("wall_height"));
-  if (arena.Has("wall_thickness"))
-    s.wall_thickness = Positive(arena.At("wall_thickness"));
+  ReadPositive(arena, "wall_height", &s.wall_height);
+  ReadPositive(arena, "wall_thickness", &s.wall_thickness);
 
   if (root.Has("robot"))
     ReadRobot(root.At("robot"), &s.robot);

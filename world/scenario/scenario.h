@@ -10,6 +10,8 @@
 
 #include "common/json_node.h"
 #include "world/geometry/geometry.h"
+#include "world/geometry/robot_spec.h"
+#include "world/geometry/shape.h"
 #include "world/scenario/semantic_classes.h"
 #include "world/sensors/camera_model.h"
 
@@ -31,44 +33,20 @@ struct Motion {
   bool loop = true;
 };
 
-enum class ShapeKind { kCircle, kBox, kPolygon };
-
+// An obstacle: its shape at its initial place, and what it is.
 struct Obstacle {
-  ShapeKind shape = ShapeKind::kCircle;
-  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // Circle and box.
-  double radius = 0.0;                               // Circle.
-  Eigen::Vector2d size = Eigen::Vector2d::Zero();    // Box.
-  double yaw = 0.0;                                  // Box.
-  Polygon outline;  // Box corners or polygon points, CCW; empty for circles.
+  Shape shape;
   double height = 1.0;
   uint8_t class_id = 0;
   std::optional<Motion> motion;
   std::string source;  // JSON path it came from, for messages.
 
   bool is_moving() const { return motion.has_value(); }
-  // Distance from a point to this obstacle at its initial place (0 inside).
-  double DistanceTo(const Eigen::Vector2d& p) const;
-  // Radius of the smallest circle about `Centroid()` that holds the shape.
-  double BoundingRadius() const;
-  Eigen::Vector2d Centroid() const;
 };
 
 struct TerrainRegion {
   uint8_t class_id = 0;
   Polygon polygon;  // CCW.
-};
-
-struct RobotSpec {
-  Eigen::Vector2d footprint{0.508, 0.430};  // Length (x) by width (y), m.
-  double v_max = 1.0;                       // m/s, |v| <= v_max.
-  double omega_max = 1.5;                   // rad/s.
-  double a_max = 1.0;                       // m/s^2.
-  double alpha_max = 3.0;                   // rad/s^2.
-  double physics_rate = 100.0;              // Hz.
-  double control_rate = 10.0;               // Hz.
-
-  double InscribedRadius() const;
-  double CircumscribedRadius() const;
 };
 
 struct EpisodeSpec {

@@ -24,7 +24,7 @@ double Clearance(const Scenario& s, const Vector2d& p) {
   double c = s.StaticClearance(p);
   for (const Obstacle& o : s.obstacles) {
     if (o.is_moving()) {
-      c = std::min(c, o.DistanceTo(p));
+      c = std::min(c, o.shape.DistanceTo(p));
     }
   }
   return c;

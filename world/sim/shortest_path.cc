@@ -50,27 +50,17 @@ ShortestPathPlanner::ShortestPathPlanner(const Scenario& scenario,
   }
   // Circles: grown discs, and vertex circles at convex polygon corners.
   for (const Obstacle& o : obstacles_) {
-    if (o.shape == ShapeKind::kCircle) {
-      circles_.push_back({o.center, o.radius + radius_});
-      continue;
-    }
-    const Polygon& p = o.outline;  // Counter-clockwise.
-    const size_t n = p.size();
-    for (size_t i = 0; i < n; ++i) {
-      const Vector2d& prev = p[(i + n - 1) % n];
-      const Vector2d& next = p[(i + 1) % n];
-      if (Cross(p[i] - prev, next - p[i]) > 0.0) {
-        circles_.push_back({p[i], radius_});
-      }
+    for (const Shape::Circle& c : o.shape.CornerCircles(radius_)) {
+      circles_.push_back({c.center, c.radius});
     }
   }
   // Grid over the obstacles' bounding boxes grown by the radius.
   Vector2d lo(0.0, 0.0);
   Vector2d hi = arena_size_;
   for (const Obstacle& o : obstacles_) {
-    const double b = o.BoundingRadius() + radius_;
-    lo = lo.cwiseMin(o.Centroid() - Vector2d(b, b));
-    hi = hi.cwiseMax(o.Centroid() + Vector2d(b, b));
+    const double b = o.shape.BoundingRadius() + radius_;
+    lo = lo.cwiseMin(o.shape.center() - Vector2d(b, b));
+    hi = hi.cwiseMax(o.shape.center() + Vector2d(b, b));
   }
   grid_origin_ = lo;
   grid_nx_ =
@@ -80,8 +70,8 @@ ShortestPathPlanner::ShortestPathPlanner(const Scenario& scenario,
   grid_.resize(static_cast<size_t>(grid_nx_) * grid_ny_);
   for (size_t k = 0; k < obstacles_.size(); ++k) {
     const Obstacle& o = obstacles_[k];
-    const double b = o.BoundingRadius() + radius_;
-    const Vector2d c = o.Centroid();
+    const double b = o.shape.BoundingRadius() + radius_;
+    const Vector2d c = o.shape.center();
     const int x0 = std::clamp(
         static_cast<int>((c.x() - b - lo.x()) / grid_cell_), 0, grid_nx_ - 1);
     const int x1 = std::clamp(
@@ -161,11 +151,7 @@ bool ShortestPathPlanner::SegmentFree(const Vector2d& a,
     }
   }
   for (int k : ObstaclesAlong(a, b)) {
-    const Obstacle& o = obstacles_[k];
-    const double d = o.shape == ShapeKind::kCircle
-                         ? PointSegmentDistance(o.center, a, b) - o.radius
-                         : SegmentPolygonDistance(a, b, o.outline);
-    if (d < radius_ - kEpsilon) {
+    if (obstacles_[k].shape.SegmentDistance(a, b) < radius_ - kEpsilon) {
       return false;
     }
   }
@@ -185,7 +171,7 @@ double ShortestPathPlanner::PointClearanceMargin(const Vector2d& p) const {
       static_cast<int>(std::floor((p.y() - grid_origin_.y()) / grid_cell_));
   if (x >= 0 && y >= 0 && x < grid_nx_ && y < grid_ny_) {
     for (int k : grid_[static_cast<size_t>(y) * grid_nx_ + x]) {
-      best = std::min(best, obstacles_[k].DistanceTo(p));
+      best = std::min(best, obstacles_[k].shape.DistanceTo(p));
     }
   }
   return best - radius_;

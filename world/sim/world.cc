@@ -11,19 +11,6 @@ namespace povbench {
 
 using Eigen::Vector2d;
 
-Vector2d Pose2::Apply(const Vector2d& local) const {
-  const double c = std::cos(yaw);
-  const double s = std::sin(yaw);
-  return {x + c * local.x() - s * local.y(), y + s * local.x() + c * local.y()};
-}
-
-Vector2d Pose2::Inverse(const Vector2d& world) const {
-  const double c = std::cos(yaw);
-  const double s = std::sin(yaw);
-  const Vector2d d = world - xy();
-  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
-}
-
 namespace {
 
 b2Vec2 ToB2(const Vector2d& p) {
@@ -133,7 +120,7 @@ void World::CreateObstacle(size_t index) {
   const Obstacle& o = scenario_.obstacles[index];
   b2BodyDef def;
   def.type = o.is_moving() ? b2_kinematicBody : b2_staticBody;
-  def.position = ToB2(o.center);
+  def.position = ToB2(o.shape.center());
   b2Body* body = world_->CreateBody(&def);
   const uintptr_t tag = tags_.size();
   tags_.push_back({o.class_id, o.height, false});
@@ -142,21 +129,18 @@ void World::CreateObstacle(size_t index) {
 
   b2FixtureDef fixture;
   fixture.userData.pointer = tag;
-  if (o.shape == ShapeKind::kCircle) {
+  if (o.shape.is_circle()) {
     b2CircleShape circle;
-    circle.m_radius = static_cast<float>(o.radius);
+    circle.m_radius = static_cast<float>(o.shape.radius());
     fixture.shape = &circle;
     body->CreateFixture(&fixture);
   } else {
-    // Box2D polygons are convex with at most 8 vertices: a box is one, a
-    // general polygon becomes triangles, in the body's frame.
-    const std::vector<Polygon> pieces = o.shape == ShapeKind::kBox
-                                            ? std::vector<Polygon>{o.outline}
-                                            : Triangulate(o.outline);
-    for (const Polygon& piece : pieces) {
+    // Box2D polygons are convex with at most 8 vertices, in the body's
+    // frame.
+    for (const Polygon& piece : o.shape.ConvexPieces()) {
       std::vector<b2Vec2> vertices;
       for (const Vector2d& p : piece) {
-        vertices.push_back(ToB2(p - o.center));
+        vertices.push_back(ToB2(p - o.shape.center()));
       }
       b2PolygonShape polygon;
       polygon.Set(vertices.data(), static_cast<int32>(vertices.size()));
@@ -226,7 +210,8 @@ void World::MoveObstacles() {
   // path at the end of the step.
   for (auto& [body, index] : movers_) {
     const Obstacle& o = scenario_.obstacles[index];
-    const Vector2d next = MotionPosition(o.center, *o.motion, time_ + dt_);
+    const Vector2d next =
+        MotionPosition(o.shape.center(), *o.motion, time_ + dt_);
     const Vector2d now = FromB2(body->GetPosition());
     body->SetLinearVelocity(ToB2((next - now) / dt_));
   }
@@ -332,53 +317,51 @@ double World::Clearance() const {
   return std::numeric_limits<double>::infinity();
 }
 
-ObstacleShape World::ShapeOf(const b2Fixture* fixture) const {
+ObstaclePiece World::ShapeOf(const b2Fixture* fixture) const {
   const uintptr_t tag = const_cast<b2Fixture*>(fixture)->GetUserData().pointer;
-  ObstacleShape shape;
-  shape.class_id = tags_[tag].class_id;
-  shape.height = tags_[tag].height;
-  shape.obstacle = tag_obstacle_[tag];
+  ObstaclePiece piece;
+  piece.class_id = tags_[tag].class_id;
+  piece.height = tags_[tag].height;
+  piece.obstacle = tag_obstacle_[tag];
   const b2Transform& xf = fixture->GetBody()->GetTransform();
   if (fixture->GetShape()->GetType() == b2Shape::e_circle) {
     const auto* circle = static_cast<const b2CircleShape*>(fixture->GetShape());
-    shape.is_circle = true;
-    shape.center = FromB2(b2Mul(xf, circle->m_p));
-    shape.radius = circle->m_radius;
+    piece.shape =
+        Shape::MakeCircle(FromB2(b2Mul(xf, circle->m_p)), circle->m_radius);
   } else {
     const auto* polygon =
         static_cast<const b2PolygonShape*>(fixture->GetShape());
-    shape.is_circle = false;
+    Polygon outline;
     for (int i = 0; i < polygon->m_count; ++i) {
-      shape.polygon.push_back(FromB2(b2Mul(xf, polygon->m_vertices[i])));
+      outline.push_back(FromB2(b2Mul(xf, polygon->m_vertices[i])));
     }
-    shape.center = FromB2(b2Mul(xf, polygon->m_centroid));
+    piece.shape = Shape::MakePolygon(std::move(outline),
+                                     FromB2(b2Mul(xf, polygon->m_centroid)));
   }
-  return shape;
+  return piece;
 }
 
-std::vector<ObstacleShape> World::ObstaclesNear(const Vector2d& center,
+std::vector<ObstaclePiece> World::ObstaclesNear(const Vector2d& center,
                                                 double radius) const {
   b2AABB query;
   query.lowerBound = ToB2(center - Vector2d(radius, radius));
   query.upperBound = ToB2(center + Vector2d(radius, radius));
   CollectFixtures collect(robot_fixture_);
   world_->QueryAABB(&collect, query);
-  std::vector<ObstacleShape> out;
+  std::vector<ObstaclePiece> out;
   for (const b2Fixture* f : collect.found) {
-    ObstacleShape shape = ShapeOf(f);
-    const double d =
-        shape.is_circle
-            ? std::max(0.0, (center - shape.center).norm() - shape.radius)
-            : PointPolygonDistance(center, shape.polygon);
-    if (d <= radius) {
-      out.push_back(std::move(shape));
+    ObstaclePiece piece = ShapeOf(f);
+    if (piece.shape.DistanceTo(center) <= radius) {
+      out.push_back(std::move(piece));
     }
   }
   // Box2D's query order depends on its tree; sort for determinism.
   std::sort(out.begin(), out.end(),
-            [](const ObstacleShape& a, const ObstacleShape& b) {
-              return std::tie(a.obstacle, a.center.x(), a.center.y()) <
-                     std::tie(b.obstacle, b.center.x(), b.center.y());
+            [](const ObstaclePiece& a, const ObstaclePiece& b) {
+              return std::tie(a.obstacle, a.shape.center().x(),
+                              a.shape.center().y()) <
+                     std::tie(b.obstacle, b.shape.center().x(),
+                              b.shape.center().y());
             });
   return out;
 }

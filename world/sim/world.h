@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 
 #include "world/geometry/geometry.h"
+#include "world/geometry/pose2.h"
+#include "world/geometry/shape.h"
 #include "world/scenario/scenario.h"
 
 class b2Body;
@@ -14,18 +16,6 @@ class b2Fixture;
 class b2World;
 
 namespace povbench {
-
-struct Pose2 {
-  double x = 0.0;
-  double y = 0.0;
-  double yaw = 0.0;
-
-  Eigen::Vector2d xy() const { return {x, y}; }
-  // A point given in this pose's frame, in the parent frame.
-  Eigen::Vector2d Apply(const Eigen::Vector2d& local) const;
-  // A point given in the parent frame, in this pose's frame.
-  Eigen::Vector2d Inverse(const Eigen::Vector2d& world) const;
-};
 
 // What a fixture of the Box2D world stands for, for the camera and for
 // reference planners. Walls come after the scenario's obstacles.
@@ -36,12 +26,10 @@ struct BodyTag {
 };
 
 // An obstacle's current geometry in the world frame: one convex piece
-// (a circle, or a polygon of at most Box2D's 8 vertices).
-struct ObstacleShape {
-  bool is_circle = true;
-  Eigen::Vector2d center = Eigen::Vector2d::Zero();
-  double radius = 0.0;
-  Polygon polygon;
+// (a circle, or a polygon of at most Box2D's 8 vertices, whose reference
+// point is Box2D's centroid).
+struct ObstaclePiece {
+  Shape shape;
   uint8_t class_id = 0;
   double height = 0.0;
   int obstacle = -1;  // Index in Scenario::obstacles; -1 for walls.
@@ -86,7 +74,7 @@ class World {
 
   // Current geometry of every obstacle piece and wall within `radius` of
   // `center` (by distance to the piece).
-  std::vector<ObstacleShape> ObstaclesNear(const Eigen::Vector2d& center,
+  std::vector<ObstaclePiece> ObstaclesNear(const Eigen::Vector2d& center,
                                            double radius) const;
 
   const Scenario& scenario() const { return scenario_; }
@@ -102,7 +90,7 @@ class World {
   void CreateObstacle(size_t index);
   void CreateRobot(const Pose2& start);
   void MoveObstacles();
-  ObstacleShape ShapeOf(const b2Fixture* fixture) const;
+  ObstaclePiece ShapeOf(const b2Fixture* fixture) const;
 
   const Scenario& scenario_;
   std::unique_ptr<b2World> world_;

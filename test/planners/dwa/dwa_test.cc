@@ -23,8 +23,8 @@ using motion::FootprintCircleDistance;
 using motion::FootprintPointDistance;
 using motion::FootprintPolygonDistance;
 
-RobotLimits Jackal() {
-  return RobotLimits{};
+RobotSpec Jackal() {
+  return RobotSpec{};
 }  // 0.508 x 0.43, 1 m/s ...
 
 TEST(Dwa, WindowBounds) {

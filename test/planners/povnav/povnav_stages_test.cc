@@ -388,7 +388,7 @@ namespace {
 // bearings where a careless POG divides by zero (run under UBSan too).
 TEST(PovNav, ActsOnEveryBearingWithoutFaults) {
   const CameraModel camera{CameraSpec{}};
-  const PlannerContext context{camera, RobotLimits{}, 0.1};
+  const PlannerContext context{camera, RobotSpec{}, 0.1};
   std::vector<cv::Mat> masks;
   masks.emplace_back(480, 640, CV_8U, cv::Scalar(255));  // Open ground.
   masks.emplace_back(480, 640, CV_8U, cv::Scalar(0));    // Blocked.

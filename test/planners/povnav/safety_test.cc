@@ -68,7 +68,7 @@ TEST(PointMemory, KeepsWhatLeftTheViewAndForgetsTheRest) {
 }
 
 TEST(SafetyGovernor, CutsSpeedThenCreepsThenTurnsAway) {
-  const RobotLimits robot;  // 0.508 x 0.43 m, 1 m/s, 1 m/s^2, 3 rad/s^2.
+  const RobotSpec robot;  // 0.508 x 0.43 m, 1 m/s, 1 m/s^2, 3 rad/s^2.
   const povnav::GovernorConfig config;  // 1.5 s at 0.1 s, 0.05 m margin.
   // With the margin the footprint's half extents are 0.304 x 0.265 m.
   const motion::PointObstacleField none(std::vector<Vector2d>{{20.0, 20.0}});

@@ -24,7 +24,7 @@ TEST(Registry, BuiltinsAreListedWithDocumentedParameters) {
       }
     }
     // Every built-in can be made with its defaults.
-    const PlannerContext context{CameraModel{CameraSpec{}}, RobotLimits{}, 0.1};
+    const PlannerContext context{CameraModel{CameraSpec{}}, RobotSpec{}, 0.1};
     EXPECT_NE(info->create(ResolveParams(info->params, {}, "f", "p"), context),
               nullptr);
   }
@@ -102,7 +102,7 @@ TEST(Plugin, LoadsTheExampleLibraryAndRunsIt) {
   EXPECT_EQ(info->origin, POVBENCH_PLUGIN_PATH);
   ASSERT_EQ(info->params.size(), 2u);
   EXPECT_EQ(info->params[0].name, "gain");
-  const PlannerContext context{CameraModel{CameraSpec{}}, RobotLimits{}, 0.1};
+  const PlannerContext context{CameraModel{CameraSpec{}}, RobotSpec{}, 0.1};
   auto planner = info->create(
       ResolveParams(info->params, {{"speed", 0.8}}, "f", "p"), context);
   EXPECT_TRUE(planner->needs().mask);

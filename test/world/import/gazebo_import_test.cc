@@ -51,22 +51,27 @@ std::string OneModel(const std::string& collision) {
 
 void ExpectCircle(const Obstacle& o, double x, double y, double radius,
                   double height) {
-  EXPECT_EQ(o.shape, ShapeKind::kCircle) << o.source;
-  EXPECT_NEAR(o.center.x(), x, kTight) << o.source;
-  EXPECT_NEAR(o.center.y(), y, kTight) << o.source;
-  EXPECT_NEAR(o.radius, radius, kTight) << o.source;
+  EXPECT_TRUE(o.shape.is_circle()) << o.source;
+  EXPECT_NEAR(o.shape.center().x(), x, kTight) << o.source;
+  EXPECT_NEAR(o.shape.center().y(), y, kTight) << o.source;
+  EXPECT_NEAR(o.shape.radius(), radius, kTight) << o.source;
   EXPECT_NEAR(o.height, height, kTight) << o.source;
   EXPECT_EQ(o.class_id, *FindClassId("pole")) << o.source;
 }
 
 void ExpectBox(const Obstacle& o, double x, double y, double sx, double sy,
                double yaw, double height) {
-  EXPECT_EQ(o.shape, ShapeKind::kBox) << o.source;
-  EXPECT_NEAR(o.center.x(), x, kTight) << o.source;
-  EXPECT_NEAR(o.center.y(), y, kTight) << o.source;
-  EXPECT_NEAR(o.size.x(), sx, kTight) << o.source;
-  EXPECT_NEAR(o.size.y(), sy, kTight) << o.source;
-  EXPECT_NEAR(o.yaw, yaw, kTight) << o.source;
+  // A box is a 4-point polygon: its corners are those of the expected
+  // centre, sides and yaw.
+  ASSERT_FALSE(o.shape.is_circle()) << o.source;
+  ASSERT_EQ(o.shape.outline().size(), 4u) << o.source;
+  EXPECT_NEAR(o.shape.center().x(), x, kTight) << o.source;
+  EXPECT_NEAR(o.shape.center().y(), y, kTight) << o.source;
+  const Polygon expected = BoxCorners({x, y}, {sx, sy}, yaw);
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_NEAR((o.shape.outline()[k] - expected[k]).norm(), 0.0, kTight)
+        << o.source << " corner " << k;
+  }
   EXPECT_NEAR(o.height, height, kTight) << o.source;
   EXPECT_EQ(o.class_id, *FindClassId("wall")) << o.source;
 }
@@ -168,16 +173,16 @@ TEST(GazeboImport, BarnWorldZeroHasItsCylindersOnTheGrid) {
   ExpectCircle(s.obstacles[0], 5.425, 1.075, 0.075, 1.0);
   int left_wall = 0, right_wall = 0;
   for (const Obstacle& o : s.obstacles) {
-    ASSERT_EQ(o.shape, ShapeKind::kCircle);
-    EXPECT_NEAR(o.radius, 0.075, kTight);
+    ASSERT_TRUE(o.shape.is_circle());
+    EXPECT_NEAR(o.shape.radius(), 0.075, kTight);
     // Every cylinder on BARN's 0.15 m lattice.
-    const double i = (o.center.x() - 5.5 + 4.425) / 0.15;
-    const double j = (o.center.y() - 1.0 - 0.075) / 0.15;
+    const double i = (o.shape.center().x() - 5.5 + 4.425) / 0.15;
+    const double j = (o.shape.center().y() - 1.0 - 0.075) / 0.15;
     EXPECT_NEAR(i, std::round(i), 1e-5) << o.source;
     EXPECT_NEAR(j, std::round(j), 1e-5) << o.source;
-    EXPECT_TRUE(s.Contains(o.center, 1.0 + 0.075 - 1e-9)) << o.source;
-    left_wall += std::abs(o.center.x() - 1.075) < 1e-6;
-    right_wall += std::abs(o.center.x() - 5.425) < 1e-6;
+    EXPECT_TRUE(s.Contains(o.shape.center(), 1.0 + 0.075 - 1e-9)) << o.source;
+    left_wall += std::abs(o.shape.center().x() - 1.075) < 1e-6;
+    right_wall += std::abs(o.shape.center().x() - 5.425) < 1e-6;
   }
   EXPECT_EQ(left_wall, 64);  // Gazebo y = 0.075 to 9.525.
   EXPECT_EQ(right_wall, 64);
@@ -198,8 +203,10 @@ TEST(GazeboImport, BarnWorldZeroHasItsCylindersOnTheGrid) {
       LoadScenario(testing::SourcePath("scenarios/barn/world_0.json"));
   ASSERT_EQ(committed.obstacles.size(), s.obstacles.size());
   for (size_t k = 0; k < s.obstacles.size(); ++k) {
-    EXPECT_NEAR((committed.obstacles[k].center - s.obstacles[k].center).norm(),
-                0.0, 1e-9);
+    EXPECT_NEAR(
+        (committed.obstacles[k].shape.center() - s.obstacles[k].shape.center())
+            .norm(),
+        0.0, 1e-9);
   }
   const std::string path = kBarnDir + "/path_0.npy";
   ASSERT_TRUE(committed.barn.has_value());
@@ -231,9 +238,9 @@ TEST(GazeboImport, CommittedBarnScenariosHaveTheirCylinders) {
     EXPECT_GE(s.barn->reference_length_m, 10.0 - kTight) << file;
     EXPECT_LT(s.barn->reference_length_m, 20.0) << file;
     for (const Obstacle& o : s.obstacles) {
-      EXPECT_EQ(o.shape, ShapeKind::kCircle);
-      EXPECT_NEAR(o.radius, 0.075, kTight);
-      const double column = (o.center.x() - 1.075) / 0.15;
+      EXPECT_TRUE(o.shape.is_circle());
+      EXPECT_NEAR(o.shape.radius(), 0.075, kTight);
+      const double column = (o.shape.center().x() - 1.075) / 0.15;
       EXPECT_NEAR(column, std::round(column), 1e-5) << o.source;
     }
   }

@@ -15,20 +15,23 @@ using Eigen::Vector2d;
 
 // Exact edge-to-edge distance between two generated obstacles (circles or
 // boxes), from first principles.
-double EdgeGap(const Obstacle& a, const Obstacle& b) {
-  if (a.shape == ShapeKind::kCircle && b.shape == ShapeKind::kCircle) {
-    return (a.center - b.center).norm() - a.radius - b.radius;
+double EdgeGap(const Obstacle& oa, const Obstacle& ob) {
+  const Shape& a = oa.shape;
+  const Shape& b = ob.shape;
+  if (a.is_circle() && b.is_circle()) {
+    return (a.center() - b.center()).norm() - a.radius() - b.radius();
   }
-  if (a.shape == ShapeKind::kCircle) {
-    return PointPolygonDistance(a.center, b.outline) - a.radius;
+  if (a.is_circle()) {
+    return PointPolygonDistance(a.center(), b.outline()) - a.radius();
   }
-  if (b.shape == ShapeKind::kCircle) {
-    return PointPolygonDistance(b.center, a.outline) - b.radius;
+  if (b.is_circle()) {
+    return PointPolygonDistance(b.center(), a.outline()) - b.radius();
   }
   double best = INFINITY;
-  for (size_t i = 0; i < a.outline.size(); ++i) {
-    best = std::min(best, SegmentPolygonDistance(
-                              a.outline[i], a.outline[(i + 1) % 4], b.outline));
+  for (size_t i = 0; i < a.outline().size(); ++i) {
+    best = std::min(
+        best, SegmentPolygonDistance(a.outline()[i], a.outline()[(i + 1) % 4],
+                                     b.outline()));
   }
   return best;
 }
@@ -66,9 +69,9 @@ TEST_P(PoissonDisk, HonoursTheGapBetweenEveryPair) {
     }
     // Inside the region.
     const Obstacle& o = obstacles[i];
-    const double r = o.BoundingRadius();
-    EXPECT_GE(o.center.x() - r, 1.0 - 1e-9);
-    EXPECT_LE(o.center.y() + r, 29.0 + 1e-9);
+    const double r = o.shape.BoundingRadius();
+    EXPECT_GE(o.shape.center().x() - r, 1.0 - 1e-9);
+    EXPECT_LE(o.shape.center().y() + r, 29.0 + 1e-9);
   }
 }
 
@@ -83,7 +86,7 @@ TEST_P(PoissonDisk, PacksTheRegionDensely) {
                      2.0 + 26.0 * ((k * 104729) % 3989) / 3989.0);
     bool ok = true;
     for (const Obstacle& o : obstacles) {
-      if (o.DistanceTo(p) - 0.15 < gap) {
+      if (o.shape.DistanceTo(p) - 0.15 < gap) {
         ok = false;
         break;
       }
@@ -102,19 +105,16 @@ TEST(PoissonDiskSeed, SameSeedSameObstaclesOtherSeedOthers) {
   const auto c = GeneratePoissonDisk(Mixed(2.0, 4), {});
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].center, b[i].center);
-    EXPECT_EQ(a[i].radius, b[i].radius);
+    EXPECT_EQ(a[i].shape.center(), b[i].shape.center());
+    EXPECT_EQ(a[i].shape.radius(), b[i].shape.radius());
     EXPECT_EQ(a[i].height, b[i].height);
   }
-  EXPECT_NE(a[0].center, c[0].center);
+  EXPECT_NE(a[0].shape.center(), c[0].shape.center());
 }
 
 TEST(PoissonDiskSeed, KeepsTheGapToExistingObstacles) {
   Obstacle wall;
-  wall.shape = ShapeKind::kBox;
-  wall.center = {15, 15};
-  wall.size = {10, 1};
-  wall.outline = BoxCorners(wall.center, wall.size, 0.2);
+  wall.shape = Shape::MakeBox({15, 15}, {10, 1}, 0.2);
   const auto made = GeneratePoissonDisk(Mixed(1.5, 5), {wall});
   for (const Obstacle& o : made) {
     EXPECT_GE(EdgeGap(o, wall), 1.5 - 1e-9);

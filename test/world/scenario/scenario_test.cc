@@ -59,7 +59,7 @@ TEST(Scenario, ReadsEveryDocumentedKey) {
   })");
   EXPECT_EQ(s.name, "doc");
   ASSERT_GE(s.obstacles.size(), 5u);
-  EXPECT_EQ(s.obstacles[1].outline.size(), 4u);
+  EXPECT_EQ(s.obstacles[1].shape.outline().size(), 4u);
   EXPECT_TRUE(s.obstacles[3].is_moving());
   EXPECT_DOUBLE_EQ(s.obstacles[3].motion->speed, 0.6);
   EXPECT_EQ(s.regions.size(), 1u);

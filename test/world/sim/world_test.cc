@@ -129,8 +129,8 @@ TEST(World, MovingObstaclesFollowTheirWaypoints) {
   }
   const auto near = world.ObstaclesNear({3.5, 2}, 1.0);
   ASSERT_EQ(near.size(), 1u);
-  EXPECT_NEAR(near[0].center.x(), 3.5, 1e-3);  // 3 s at 0.5 m/s.
-  EXPECT_NEAR(near[0].center.y(), 2.0, 1e-3);
+  EXPECT_NEAR(near[0].shape.center().x(), 3.5, 1e-3);  // 3 s at 0.5 m/s.
+  EXPECT_NEAR(near[0].shape.center().y(), 2.0, 1e-3);
 }
 
 TEST(World, ObstaclesNearReturnsCurrentGeometry) {
@@ -147,13 +147,13 @@ TEST(World, ObstaclesNearReturnsCurrentGeometry) {
   const World world(s, {5, 2, 0});
   const auto tree = world.ObstaclesNear({3, 3}, 0.5);
   ASSERT_EQ(tree.size(), 1u);
-  EXPECT_TRUE(tree[0].is_circle);
-  EXPECT_NEAR(tree[0].radius, 0.4, 1e-6);
+  EXPECT_TRUE(tree[0].shape.is_circle());
+  EXPECT_NEAR(tree[0].shape.radius(), 0.4, 1e-6);
   // The concave building comes as convex pieces (triangles).
   const auto building = world.ObstaclesNear({7, 7}, 0.1);
   EXPECT_GE(building.size(), 1u);
-  for (const ObstacleShape& piece : building) {
-    EXPECT_FALSE(piece.is_circle);
+  for (const ObstaclePiece& piece : building) {
+    EXPECT_FALSE(piece.shape.is_circle());
     EXPECT_EQ(piece.obstacle, 1);
   }
 }
