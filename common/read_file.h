@@ -8,5 +8,8 @@ namespace povbench {
 // Throws InputError naming the file, "cannot open file", when it cannot be
 // opened.
 std::string ReadFile(const std::string& path);
+// The same for a path that must name a regular file: a missing path or a
+// directory is "no such file", which tells the user more.
+std::string ReadRegularFile(const std::string& path);
 
 }  // namespace povbench

@@ -17,8 +17,11 @@ target_link_libraries(povbench_camera_model PUBLIC Eigen3::Eigen)
 
 add_library(povbench_world
   import/gazebo_import.cc
+  import/npy.cc
+  import/sdf_reader.cc
   scenario/poisson_disk.cc
   scenario/scenario.cc
+  scenario/scenario_readers.cc
   scenario/semantic_classes.cc
   sensors/camera_renderer.cc
   sensors/odometry.cc
@@ -26,6 +29,7 @@ add_library(povbench_world
   sensors/sensor_specs.cc
   sim/pairs.cc
   sim/shortest_path.cc
+  sim/shortest_path_search.cc
   sim/terrain_map.cc
   sim/world.cc)
 target_include_directories(povbench_world PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "world/import/npy.h"
+
 namespace povbench {
 
 // Gazebo world files (SDF) to scenarios (`povbench.scenario/1`): the static
@@ -71,18 +73,6 @@ inline constexpr double kBarnRobotWidth = 0.43;    // footprint.
 
 // A cell (x, y) of BARN's 30 x 30 obstacle grid in Gazebo coordinates.
 Eigen::Vector2d BarnCellToGazebo(int64_t x, int64_t y);
-
-// An integer array from a numpy .npy file, values in C (row-major) order.
-struct NpyArray {
-  std::vector<size_t> shape;
-  std::vector<int64_t> values;
-};
-
-// Reads version 1 to 3 files of little-endian integers (`descr` <i1 to <i8,
-// <u1 to <u8) in C order; anything else is an InputError naming the file
-// and what is unsupported.
-NpyArray ReadNpy(const std::string& file);
-NpyArray ParseNpy(std::string_view bytes, const std::string& file);
 
 // BARN's reference length of a path of grid cells (an N x 2 array): the
 // cells' polyline in metres plus the start-to-first-cell and

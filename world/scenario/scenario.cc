@@ -9,6 +9,7 @@
 #include "common/input_error.h"
 #include "common/json_node.h"
 #include "world/scenario/poisson_disk.h"
+#include "world/scenario/scenario_readers.h"
 
 namespace povbench {
 
@@ -62,188 +63,6 @@ uint8_t ReadClassId(const JsonNode& node) {
 }
 
 namespace {
-
-double Positive(const JsonNode& node) {
-  const double x = node.Number();
-  if (!(x > 0.0)) {
-    node.Fail("must be > 0 (got " + node.raw().dump() + ")");
-  }
-  return x;
-}
-
-double NonNegative(const JsonNode& node) {
-  const double x = node.Number();
-  if (x < 0.0) {
-    node.Fail("must be >= 0 (got " + node.raw().dump() + ")");
-  }
-  return x;
-}
-
-// Optional keys: `*x` keeps its default unless `key` is present.
-void ReadPositive(const JsonNode& node, std::string_view key, double* x) {
-  if (node.Has(key)) {
-    *x = Positive(node.At(key));
-  }
-}
-
-void ReadNonNegative(const JsonNode& node, std::string_view key, double* x) {
-  if (node.Has(key)) {
-    *x = NonNegative(node.At(key));
-  }
-}
-
-Vector2d PositiveRange(const JsonNode& node) {
-  const Vector2d r = node.Range();
-  if (!(r.x() > 0.0)) {
-    node.Fail("must be > 0 (got " + node.raw().dump() + ")");
-  }
-  return r;
-}
-
-Polygon ReadSimplePolygon(const JsonNode& node) {
-  // Checking simplicity is quadratic in the points: keep it bounded.
-  if (node.ArraySize() > 1000) {
-    node.Fail("a polygon may have at most 1000 points");
-  }
-  Polygon polygon = node.Points();
-  if (polygon.size() < 3) {
-    node.Fail("a polygon needs at least 3 points");
-  }
-  if (!IsSimplePolygon(polygon)) {
-    node.Fail("polygon self-intersects or is degenerate");
-  }
-  return CounterClockwise(std::move(polygon));
-}
-
-void ExpectInsideArena(const Scenario& s, const JsonNode& node,
-                       const Polygon& points, const std::string& what) {
-  for (const Vector2d& p : points) {
-    if (!s.Contains(p, -1e-9)) {
-      node.Fail(what + " reaches outside the arena [0, " +
-                std::to_string(s.arena_size.x()) + "] x [0, " +
-                std::to_string(s.arena_size.y()) + "] at (" +
-                std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")");
-    }
-  }
-}
-
-Motion ReadMotion(const JsonNode& node, const Scenario& s) {
-  node.ExpectOnlyKeys({"waypoints", "speed", "loop"});
-  Motion m;
-  const JsonNode waypoints = node.At("waypoints");
-  m.waypoints = waypoints.Points();
-  if (m.waypoints.empty()) {
-    waypoints.Fail("needs at least one waypoint");
-  }
-  ExpectInsideArena(s, waypoints, m.waypoints, "a waypoint");
-  m.speed = Positive(node.At("speed"));
-  m.loop = node.BoolOr("loop", true);
-  return m;
-}
-
-Obstacle ReadObstacle(const JsonNode& node, const Scenario& s) {
-  node.ExpectOnlyKeys({"shape", "center", "radius", "size", "yaw", "points",
-                       "height", "class", "motion", "name"});
-  Obstacle o;
-  o.source = node.path();
-  const std::string shape = node.At("shape").String();
-  if (shape == "circle") {
-    const Vector2d center = node.At("center").Vec2();
-    o.shape = Shape::MakeCircle(center, Positive(node.At("radius")));
-  } else if (shape == "box") {
-    const Vector2d center = node.At("center").Vec2();
-    const JsonNode size = node.At("size");
-    const Vector2d sides = size.Vec2();
-    if (!(sides.x() > 0.0 && sides.y() > 0.0)) {
-      size.Fail("box sides must be > 0");
-    }
-    o.shape = Shape::MakeBox(center, sides, node.NumberOr("yaw", 0.0));
-  } else if (shape == "polygon") {
-    o.shape = Shape::MakePolygon(ReadSimplePolygon(node.At("points")));
-  } else {
-    node.At("shape").Fail("unknown shape \"" + shape +
-                          "\" (known: circle, box, polygon)");
-  }
-  o.height = Positive(node.At("height"));
-  o.class_id = ReadClassId(node.At("class"));
-  ExpectInsideArena(s, node, o.shape.ExtentPoints(), "the obstacle");
-  if (node.Has("motion")) {
-    o.motion = ReadMotion(node.At("motion"), s);
-  }
-  return o;
-}
-
-GeneratedClass ReadGeneratedClass(const JsonNode& node) {
-  GeneratedClass c;
-  c.class_id = ReadClassId(node.At("class"));
-  const std::string shape = node.StringOr("shape", "circle");
-  if (shape == "circle") {
-    c.shape = ShapeKind::kCircle;
-    c.radius = PositiveRange(node.At("radius"));
-  } else if (shape == "box") {
-    c.shape = ShapeKind::kBox;
-    c.box_side = PositiveRange(node.At("size"));
-  } else {
-    node.At("shape").Fail("generators place \"circle\" or \"box\", not \"" +
-                          shape + "\"");
-  }
-  c.height = PositiveRange(node.At("height"));
-  ReadPositive(node, "weight", &c.weight);
-  return c;
-}
-
-std::vector<Obstacle> RunGenerator(const JsonNode& node, const Scenario& s) {
-  node.ExpectOnlyKeys({"kind", "seed", "region", "min_gap", "shape", "radius",
-                       "size", "height", "class", "classes", "attempts",
-                       "fill_darts", "max_count"});
-  const JsonNode kind = node.At("kind");
-  if (kind.String() != "poisson_disk") {
-    kind.Fail("unknown generator \"" + kind.String() +
-              "\" (known: poisson_disk)");
-  }
-  PoissonDiskSpec spec;
-  const JsonNode seed = node.At("seed");
-  if (seed.Int() < 0) {
-    seed.Fail("must be >= 0");
-  }
-  spec.seed = static_cast<uint64_t>(seed.Int());
-  const JsonNode region = node.At("region");
-  if (region.ArraySize() != 2) {
-    region.Fail("expected [[x0, y0], [x1, y1]]");
-  }
-  spec.region_min = region.At(size_t{0}).Vec2();
-  spec.region_max = region.At(size_t{1}).Vec2();
-  if (!(spec.region_min.array() < spec.region_max.array()).all()) {
-    region.Fail("needs x0 < x1 and y0 < y1");
-  }
-  ExpectInsideArena(s, region, {spec.region_min, spec.region_max},
-                    "the region");
-  spec.min_gap = NonNegative(node.At("min_gap"));
-  if (node.Has("classes")) {
-    for (const JsonNode& c : node.At("classes").Elements()) {
-      c.ExpectOnlyKeys(
-          {"class", "shape", "radius", "size", "height", "weight"});
-      spec.classes.push_back(ReadGeneratedClass(c));
-    }
-    if (spec.classes.empty()) {
-      node.At("classes").Fail("needs at least one class");
-    }
-  } else {
-    spec.classes.push_back(ReadGeneratedClass(node));
-  }
-  spec.attempts = node.IntOr("attempts", spec.attempts);
-  spec.fill_darts = node.IntOr("fill_darts", spec.fill_darts);
-  spec.max_count = node.IntOr("max_count", spec.max_count);
-  // Bounded, so that no scenario file can make loading run for hours.
-  if (spec.attempts < 1 || spec.attempts > 1000 || spec.fill_darts < 0 ||
-      spec.fill_darts > 1000000 || spec.max_count < 0 ||
-      spec.max_count > 100000) {
-    node.Fail(
-        "attempts must be in [1, 1000], fill_darts in [0, 1000000] and "
-        "max_count in [0, 100000]");
-  }
-  return GeneratePoissonDisk(spec, s.obstacles);
-}
 
 void ReadEpisodes(const JsonNode& node, EpisodeSpec* e) {
   node.ExpectOnlyKeys({"pairs", "seed", "min_distance", "max_distance",
@@ -356,6 +175,81 @@ void ReadPairs(const JsonNode& node, Scenario* s) {
   }
 }
 
+void ReadArena(const JsonNode& arena, Scenario* s) {
+  arena.ExpectOnlyKeys({"size", "walls", "wall_height", "wall_thickness"});
+  const JsonNode size = arena.At("size");
+  s->arena_size = size.Vec2();
+  if (!(s->arena_size.x() > 0.0 && s->arena_size.y() > 0.0)) {
+    size.Fail("arena sides must be > 0");
+  }
+  s->walls = arena.BoolOr("walls", true);
+  ReadPositive(arena, "wall_height", &s->wall_height);
+  ReadPositive(arena, "wall_thickness", &s->wall_thickness);
+}
+
+void ReadGround(const JsonNode& ground, Scenario* s) {
+  ground.ExpectOnlyKeys({"class", "regions"});
+  if (ground.Has("class")) {
+    s->ground_class = ReadClassId(ground.At("class"));
+  }
+  if (ground.Has("regions")) {
+    for (const JsonNode& r : ground.At("regions").Elements()) {
+      r.ExpectOnlyKeys({"class", "polygon", "name"});
+      TerrainRegion region;
+      region.class_id = ReadClassId(r.At("class"));
+      region.polygon = ReadSimplePolygon(r.At("polygon"));
+      ExpectInsideArena(*s, r.At("polygon"), region.polygon, "the region");
+      s->regions.push_back(std::move(region));
+    }
+  }
+}
+
+// The navigable classes: as listed, or the ground and every terrain
+// class.
+void ReadNavigable(const JsonNode& root, Scenario* s) {
+  if (root.Has("navigable")) {
+    const JsonNode navigable = root.At("navigable");
+    for (const JsonNode& n : navigable.Elements()) {
+      const uint8_t id = ReadClassId(n);
+      if (id == kSkyClass) {
+        n.Fail("sky can never be navigable");
+      }
+      s->navigable[id] = true;
+      s->navigable_names.push_back(n.String());
+    }
+  } else {
+    // Default: the ground and every terrain class are navigable.
+    s->navigable[s->ground_class] = true;
+    s->navigable_names.emplace_back(ClassById(s->ground_class).name);
+    for (const TerrainRegion& r : s->regions) {
+      if (!s->navigable[r.class_id]) {
+        s->navigable[r.class_id] = true;
+        s->navigable_names.emplace_back(ClassById(r.class_id).name);
+      }
+    }
+  }
+}
+
+// Explicit obstacles, then generated ones, each generator placing its
+// own around all before it.
+void ReadObstacles(const JsonNode& root, Scenario* s) {
+  if (root.Has("obstacles")) {
+    for (const JsonNode& o : root.At("obstacles").Elements()) {
+      s->obstacles.push_back(ReadObstacle(o, *s));
+    }
+  }
+  if (root.Has("generate")) {
+    const std::vector<JsonNode> generators = root.At("generate").Elements();
+    for (size_t g = 0; g < generators.size(); ++g) {
+      std::vector<Obstacle> made = RunGenerator(generators[g], *s);
+      for (size_t i = 0; i < made.size(); ++i) {
+        made[i].source = generators[g].path() + "#" + std::to_string(i);
+        s->obstacles.push_back(std::move(made[i]));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 const Obstacle* FootprintOverlap(const Scenario& s, const Eigen::Vector3d& pose,
@@ -398,16 +292,7 @@ Scenario ParseScenario(const nlohmann::json& document,
   }
   s.description = root.StringOr("description", "");
 
-  const JsonNode arena = root.At("arena");
-  arena.ExpectOnlyKeys({"size", "walls", "wall_height", "wall_thickness"});
-  const JsonNode size = arena.At("size");
-  s.arena_size = size.Vec2();
-  if (!(s.arena_size.x() > 0.0 && s.arena_size.y() > 0.0)) {
-    size.Fail("arena sides must be > 0");
-  }
-  s.walls = arena.BoolOr("walls", true);
-  ReadPositive(arena, "wall_height", &s.wall_height);
-  ReadPositive(arena, "wall_thickness", &s.wall_thickness);
+  ReadArena(root.At("arena"), &s);
 
   if (root.Has("robot"))
     ReadRobot(root.At("robot"), &s.robot);
@@ -415,60 +300,12 @@ Scenario ParseScenario(const nlohmann::json& document,
     ReadCamera(root.At("camera"), &s.camera);
 
   if (root.Has("ground")) {
-    const JsonNode ground = root.At("ground");
-    ground.ExpectOnlyKeys({"class", "regions"});
-    if (ground.Has("class")) {
-      s.ground_class = ReadClassId(ground.At("class"));
-    }
-    if (ground.Has("regions")) {
-      for (const JsonNode& r : ground.At("regions").Elements()) {
-        r.ExpectOnlyKeys({"class", "polygon", "name"});
-        TerrainRegion region;
-        region.class_id = ReadClassId(r.At("class"));
-        region.polygon = ReadSimplePolygon(r.At("polygon"));
-        ExpectInsideArena(s, r.At("polygon"), region.polygon, "the region");
-        s.regions.push_back(std::move(region));
-      }
-    }
+    ReadGround(root.At("ground"), &s);
   }
 
-  if (root.Has("navigable")) {
-    const JsonNode navigable = root.At("navigable");
-    for (const JsonNode& n : navigable.Elements()) {
-      const uint8_t id = ReadClassId(n);
-      if (id == kSkyClass) {
-        n.Fail("sky can never be navigable");
-      }
-      s.navigable[id] = true;
-      s.navigable_names.push_back(n.String());
-    }
-  } else {
-    // Default: the ground and every terrain class are navigable.
-    s.navigable[s.ground_class] = true;
-    s.navigable_names.emplace_back(ClassById(s.ground_class).name);
-    for (const TerrainRegion& r : s.regions) {
-      if (!s.navigable[r.class_id]) {
-        s.navigable[r.class_id] = true;
-        s.navigable_names.emplace_back(ClassById(r.class_id).name);
-      }
-    }
-  }
+  ReadNavigable(root, &s);
 
-  if (root.Has("obstacles")) {
-    for (const JsonNode& o : root.At("obstacles").Elements()) {
-      s.obstacles.push_back(ReadObstacle(o, s));
-    }
-  }
-  if (root.Has("generate")) {
-    const std::vector<JsonNode> generators = root.At("generate").Elements();
-    for (size_t g = 0; g < generators.size(); ++g) {
-      std::vector<Obstacle> made = RunGenerator(generators[g], s);
-      for (size_t i = 0; i < made.size(); ++i) {
-        made[i].source = generators[g].path() + "#" + std::to_string(i);
-        s.obstacles.push_back(std::move(made[i]));
-      }
-    }
-  }
+  ReadObstacles(root, &s);
 
   if (root.Has("episodes"))
     ReadEpisodes(root.At("episodes"), &s.episodes);

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numbers>
-#include <queue>
-#include <unordered_map>
+
+#include "world/sim/circle_math.h"
 
 namespace povbench {
 
@@ -14,27 +13,14 @@ using Eigen::Vector2d;
 
 namespace {
 
+using circle_math::AngleOf;
+using circle_math::CcwSweep;
+using circle_math::OnCircle;
+
 // Free-space tests accept touching within this tolerance: tangent segments
 // touch their circles exactly, up to rounding.
 constexpr double kEpsilon = 1e-7;
 constexpr double kArcStep = 0.01;  // m
-
-double AngleOf(const Vector2d& v) {
-  return std::atan2(v.y(), v.x());
-}
-
-Vector2d OnCircle(const Vector2d& c, double r, double angle) {
-  return c + r * Vector2d(std::cos(angle), std::sin(angle));
-}
-
-// Counter-clockwise sweep from `from` to `to`, in [0, 2 pi).
-double CcwSweep(double from, double to) {
-  double d = std::fmod(to - from, 2.0 * std::numbers::pi);
-  if (d < 0.0) {
-    d += 2.0 * std::numbers::pi;
-  }
-  return d;
-}
 
 }  // namespace
 
@@ -255,163 +241,6 @@ void ShortestPathPlanner::BuildGraph() {
       }
     }
   }
-}
-
-std::optional<ShortestPathPlanner::SearchResult> ShortestPathPlanner::Search(
-    const Vector2d& start, const Vector2d& goal) const {
-  if (!IsFree(start) || !IsFree(goal)) {
-    return std::nullopt;
-  }
-  if (SegmentFree(start, goal)) {
-    return SearchResult{
-        (goal - start).norm(), {{-1, 0.0, start}, {-1, 0.0, goal}}, {0.0}};
-  }
-  // Temporary nodes: start, goal, and their tangent points on each circle.
-  const int base = static_cast<int>(nodes_.size());
-  std::vector<Node> extra_nodes = {{-1, 0.0, start}, {-1, 0.0, goal}};
-  std::unordered_map<int, std::vector<Edge>> extra;
-  auto add_edge = [&](int a, int b, double length, double sweep) {
-    extra[a].push_back({b, length, sweep});
-    extra[b].push_back({a, length, -sweep});
-  };
-  std::unordered_map<int, std::vector<int>> temp_on_circle;
-  for (int end = 0; end < 2; ++end) {
-    const Vector2d& p = end == 0 ? start : goal;
-    for (int i = 0; i < static_cast<int>(circles_.size()); ++i) {
-      const Circle& c = circles_[i];
-      const Vector2d d = p - c.center;
-      const double dist = d.norm();
-      if (dist <= c.radius + 1e-12) {
-        continue;
-      }
-      const double beta = std::acos(c.radius / dist);
-      for (double sign : {1.0, -1.0}) {
-        const double angle = std::atan2(std::sin(AngleOf(d) + sign * beta),
-                                        std::cos(AngleOf(d) + sign * beta));
-        const Vector2d t = OnCircle(c.center, c.radius, angle);
-        if (!IsFree(t) || !SegmentFree(p, t)) {
-          continue;
-        }
-        extra_nodes.push_back({i, angle, t});
-        const int id = base + static_cast<int>(extra_nodes.size()) - 1;
-        temp_on_circle[i].push_back(id);
-        add_edge(base + end, id, (t - p).norm(), 0.0);
-      }
-    }
-  }
-  auto node_at = [&](int id) -> const Node& {
-    return id < base ? nodes_[id] : extra_nodes[id - base];
-  };
-  // Join each temporary tangent point to its angular neighbours on its
-  // circle, among the permanent and temporary points.
-  for (auto& [circle, temps] : temp_on_circle) {
-    std::vector<int> all = circle_nodes_[circle];
-    all.insert(all.end(), temps.begin(), temps.end());
-    std::sort(all.begin(), all.end(), [&](int x, int y) {
-      return node_at(x).angle < node_at(y).angle;
-    });
-    const size_t m = all.size();
-    if (m < 2) {
-      continue;
-    }
-    for (size_t k = 0; k < m; ++k) {
-      const int from = all[k];
-      const int to = all[(k + 1) % m];
-      if (from < base && to < base) {
-        continue;  // A permanent arc, already in the graph.
-      }
-      const double a0 = node_at(from).angle;
-      const double a1 = node_at(to).angle;
-      if (ArcFree(circle, a0, a1)) {
-        const double sweep = CcwSweep(a0, a1);
-        add_edge(from, to, sweep * circles_[circle].radius, sweep);
-      }
-    }
-  }
-  // Dijkstra from the start (id base) to the goal (id base + 1).
-  const int total = base + static_cast<int>(extra_nodes.size());
-  std::vector<double> dist(total, std::numeric_limits<double>::infinity());
-  std::vector<int> prev(total, -1);
-  std::vector<double> arrive_sweep(total, 0.0);
-  using QueueItem = std::pair<double, int>;
-  std::priority_queue<QueueItem, std::vector<QueueItem>, std::greater<>> queue;
-  dist[base] = 0.0;
-  queue.push({0.0, base});
-  auto relax = [&](int from, const Edge& e) {
-    const double nd = dist[from] + e.length;
-    if (nd < dist[e.to]) {
-      dist[e.to] = nd;
-      prev[e.to] = from;
-      arrive_sweep[e.to] = e.sweep;
-      queue.push({nd, e.to});
-    }
-  };
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > dist[u]) {
-      continue;
-    }
-    if (u == base + 1) {
-      break;
-    }
-    if (u < base) {
-      for (const Edge& e : adjacency_[u]) {
-        relax(u, e);
-      }
-    }
-    if (auto it = extra.find(u); it != extra.end()) {
-      for (const Edge& e : it->second) {
-        relax(u, e);
-      }
-    }
-  }
-  if (!std::isfinite(dist[base + 1])) {
-    return std::nullopt;
-  }
-  SearchResult result{dist[base + 1], {}, {}};
-  for (int v = base + 1; v != -1; v = prev[v]) {
-    result.nodes.push_back(node_at(v));
-    if (prev[v] != -1) {
-      result.sweeps.push_back(arrive_sweep[v]);
-    }
-  }
-  std::reverse(result.nodes.begin(), result.nodes.end());
-  std::reverse(result.sweeps.begin(), result.sweeps.end());
-  return result;
-}
-
-std::optional<double> ShortestPathPlanner::Length(const Vector2d& start,
-                                                  const Vector2d& goal) const {
-  const auto result = Search(start, goal);
-  if (!result) {
-    return std::nullopt;
-  }
-  return result->length;
-}
-
-std::optional<std::vector<Vector2d>> ShortestPathPlanner::Path(
-    const Vector2d& start, const Vector2d& goal) const {
-  const auto result = Search(start, goal);
-  if (!result) {
-    return std::nullopt;
-  }
-  std::vector<Vector2d> points;
-  const std::vector<Node>& nodes = result->nodes;
-  for (size_t i = 0; i < nodes.size(); ++i) {
-    points.push_back(nodes[i].point);
-    if (i + 1 < nodes.size() && result->sweeps[i] != 0.0) {
-      const Circle& c = circles_[nodes[i].circle];
-      const double sweep = result->sweeps[i];
-      const int steps =
-          std::max(2, static_cast<int>(std::abs(sweep) * c.radius / 0.05));
-      for (int k = 1; k < steps; ++k) {
-        points.push_back(
-            OnCircle(c.center, c.radius, nodes[i].angle + sweep * k / steps));
-      }
-    }
-  }
-  return points;
 }
 
 }  // namespace povbench

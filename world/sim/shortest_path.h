@@ -67,6 +67,11 @@ class ShortestPathPlanner {
   };
   std::optional<SearchResult> Search(const Eigen::Vector2d& start,
                                      const Eigen::Vector2d& goal) const;
+  struct QueryGraph;
+  const Node& NodeAt(const QueryGraph& g, int id) const;
+  void AddEndTangents(QueryGraph* g) const;
+  void JoinTemporaryArcs(QueryGraph* g) const;
+  std::optional<SearchResult> Dijkstra(const QueryGraph& g) const;
 
   double radius_;
   bool walls_;
