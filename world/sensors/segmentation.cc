@@ -214,11 +214,63 @@ void SegmentationModel::PaintBlobs(double expected, bool missed, Rng* rng) {
   }
 }
 
-void SegmentationModel::Jitter(Rng* rng) {
+// Marks the pixels of one source row whose row window stays inside their
+// run.
+void SegmentationModel::MarkUniformRow(const uint8_t* row,
+                                       uint8_t* mark) const {
+  const int w = out_.cols;
+  const int j = jitter_;
+  for (int a = 0; a < w;) {
+    const int end = static_cast<int>(RunEnd(row, a, w));
+    // In the run [a, end), the pixels whose clamped window [u - j, u + j]
+    // stays inside it.
+    const int lo = std::min(a == 0 ? 0 : a + j, end);
+    const int hi = std::max(end == w ? end : end - j, lo);
+    std::fill(mark + a, mark + lo, 0);
+    std::fill(mark + lo, mark + hi, 1);
+    std::fill(mark + hi, mark + end, 0);
+    a = end;
+  }
+}
+
+// Jitters the pixels of row r whose window is not uniform.
+void SegmentationModel::JitterRow(int r, Rng* rng) {
   const int w = out_.cols;
   const int h = out_.rows;
   const int j = jitter_;
   const uint64_t span = 2 * static_cast<uint64_t>(j) + 1;
+  // The pixels of row r that may change, as a byte mask: mostly 0, so
+  // it is scanned eight bytes at a time.
+  const int first = std::max(0, r - j);
+  const int* __restrict start = run_start_.data();
+  uint8_t* __restrict may_change = may_change_.data();
+  for (int u = 0; u < w; ++u) {
+    may_change[u] = start[u] > first;
+  }
+  uint8_t* out = out_.ptr<uint8_t>(r);
+  for (int u = 0; u < w;) {
+    const int end = static_cast<int>(RunEnd(may_change, u, w));
+    if (may_change[u] == 0) {
+      u = end;
+      continue;
+    }
+    for (; u < end; ++u) {
+      // Multiply-shift on each 32-bit half: offsets uniform in [-j, j]
+      // to within (2j + 1) / 2^32.
+      const uint64_t bits = rng->NextU64();
+      const int dx =
+          static_cast<int>(((bits & 0xffffffffULL) * span) >> 32) - j;
+      const int dy = static_cast<int>(((bits >> 32) * span) >> 32) - j;
+      out[u] = source_.ptr<uint8_t>(
+          std::clamp(r + dy, 0, h - 1))[std::clamp(u + dx, 0, w - 1)];
+    }
+  }
+}
+
+void SegmentationModel::Jitter(Rng* rng) {
+  const int w = out_.cols;
+  const int h = out_.rows;
+  const int j = jitter_;
   out_.copyTo(source_);
   // A pixel's clamped (2j + 1)^2 window is uniform when every row of it is
   // uniform along the row window and those rows share one label. Rows are
@@ -231,50 +283,9 @@ void SegmentationModel::Jitter(Rng* rng) {
   run_start_.assign(w, kNoRun);
   row_uniform_.assign(2 * static_cast<size_t>(w), 0);
   may_change_.resize(w);
-  auto mark_row = [&](const uint8_t* row, uint8_t* mark) {
-    for (int a = 0; a < w;) {
-      const int end = static_cast<int>(RunEnd(row, a, w));
-      // In the run [a, end), the pixels whose clamped window [u - j, u + j]
-      // stays inside it.
-      const int lo = std::min(a == 0 ? 0 : a + j, end);
-      const int hi = std::max(end == w ? end : end - j, lo);
-      std::fill(mark + a, mark + lo, 0);
-      std::fill(mark + lo, mark + hi, 1);
-      std::fill(mark + hi, mark + end, 0);
-      a = end;
-    }
-  };
-  auto decide = [&](int r) {
-    // The pixels of row r that may change, as a byte mask: mostly 0, so
-    // it is scanned eight bytes at a time.
-    const int first = std::max(0, r - j);
-    const int* __restrict start = run_start_.data();
-    uint8_t* __restrict may_change = may_change_.data();
-    for (int u = 0; u < w; ++u) {
-      may_change[u] = start[u] > first;
-    }
-    uint8_t* out = out_.ptr<uint8_t>(r);
-    for (int u = 0; u < w;) {
-      const int end = static_cast<int>(RunEnd(may_change, u, w));
-      if (may_change[u] == 0) {
-        u = end;
-        continue;
-      }
-      for (; u < end; ++u) {
-        // Multiply-shift on each 32-bit half: offsets uniform in [-j, j]
-        // to within (2j + 1) / 2^32.
-        const uint64_t bits = rng->NextU64();
-        const int dx =
-            static_cast<int>(((bits & 0xffffffffULL) * span) >> 32) - j;
-        const int dy = static_cast<int>(((bits >> 32) * span) >> 32) - j;
-        out[u] = source_.ptr<uint8_t>(
-            std::clamp(r + dy, 0, h - 1))[std::clamp(u + dx, 0, w - 1)];
-      }
-    }
-  };
   for (int v = 0; v < h; ++v) {
     uint8_t* mark = &row_uniform_[(v & 1) * static_cast<size_t>(w)];
-    mark_row(source_.ptr<uint8_t>(v), mark);
+    MarkUniformRow(source_.ptr<uint8_t>(v), mark);
     // Row 0 finds the marks above all 0, so every run starts there. Byte
     // pointers may alias anything; __restrict lets the selects vectorise.
     const uint8_t* __restrict here = mark;
@@ -289,11 +300,11 @@ void SegmentationModel::Jitter(Rng* rng) {
       start[u] = here[u] == 0 ? kNoRun : (continues ? start[u] : v);
     }
     if (v - j >= 0) {
-      decide(v - j);
+      JitterRow(v - j, rng);
     }
   }
   for (int r = std::max(0, h - j); r < h; ++r) {
-    decide(r);
+    JitterRow(r, rng);
   }
 }
 

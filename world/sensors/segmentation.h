@@ -123,6 +123,8 @@ class SegmentationModel {
   void Flicker(Rng* rng);
   void PaintBlobs(double expected, bool missed, Rng* rng);
   void Jitter(Rng* rng);
+  void MarkUniformRow(const uint8_t* row, uint8_t* mark) const;
+  void JitterRow(int r, Rng* rng);
   void Confuse(Rng* rng);
   void Flip(Rng* rng);
   // The classes present in out_, in increasing id order.

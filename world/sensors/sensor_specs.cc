@@ -54,6 +54,55 @@ std::vector<std::string> SplitItems(const std::string& text) {
 
 }  // namespace
 
+namespace {
+
+// The `confusion` list: class pairs whose rates from one class add up to
+// at most 1.
+std::vector<ClassConfusion> ReadConfusion(const JsonNode& node) {
+  std::vector<ClassConfusion> confusion;
+  std::array<double, 256> sum{};
+  for (const JsonNode& e : node.Elements()) {
+    e.ExpectOnlyKeys({"from", "to", "rate"});
+    ClassConfusion c;
+    c.from = ReadClassId(e.At("from"));
+    c.to = ReadClassId(e.At("to"));
+    if (c.to == c.from) {
+      e.At("to").Fail("is the same class as \"from\"");
+    }
+    c.rate = ReadProbability(e.At("rate"));
+    // Rates that add up to 1 in decimal may exceed it by rounding.
+    sum[c.from] += c.rate;
+    if (sum[c.from] > 1.0 + 1e-9) {
+      e.At("rate").Fail("the confusion rates from \"" + e.At("from").String() +
+                        "\" add up to more than 1");
+    }
+    confusion.push_back(c);
+  }
+  return confusion;
+}
+
+// Noise under "perfect" would be silently ignored; say so instead.
+void ExpectNoNoiseIfPerfect(const JsonNode& node,
+                            const SegmentationSpec& spec) {
+  if (!spec.perfect()) {
+    return;
+  }
+  // Off values are fine, so that ToJson's echo reads back.
+  const char* noisy_key = spec.flip != 0.0           ? "flip"
+                          : spec.jitter != 0         ? "jitter"
+                          : spec.false_blobs != 0.0  ? "false_blobs"
+                          : spec.missed_blobs != 0.0 ? "missed_blobs"
+                          : !spec.confusion.empty()  ? "confusion"
+                          : spec.flicker != 0.0      ? "flicker"
+                                                     : nullptr;
+  if (noisy_key != nullptr) {
+    node.At(noisy_key).Fail(
+        "the perfect model has no noise (use \"model\": \"noisy\")");
+  }
+}
+
+}  // namespace
+
 SegmentationSpec ParseSegmentation(const JsonNode& node) {
   node.ExpectOnlyKeys({"model", "flip", "jitter", "false_blobs", "missed_blobs",
                        "blob_radius", "false_class", "confusion", "flicker",
@@ -93,24 +142,7 @@ SegmentationSpec ParseSegmentation(const JsonNode& node) {
     spec.false_class = ReadClassId(node.At("false_class"));
   }
   if (node.Has("confusion")) {
-    std::array<double, 256> sum{};
-    for (const JsonNode& e : node.At("confusion").Elements()) {
-      e.ExpectOnlyKeys({"from", "to", "rate"});
-      ClassConfusion c;
-      c.from = ReadClassId(e.At("from"));
-      c.to = ReadClassId(e.At("to"));
-      if (c.to == c.from) {
-        e.At("to").Fail("is the same class as \"from\"");
-      }
-      c.rate = ReadProbability(e.At("rate"));
-      // Rates that add up to 1 in decimal may exceed it by rounding.
-      sum[c.from] += c.rate;
-      if (sum[c.from] > 1.0 + 1e-9) {
-        e.At("rate").Fail("the confusion rates from \"" +
-                          e.At("from").String() + "\" add up to more than 1");
-      }
-      spec.confusion.push_back(c);
-    }
+    spec.confusion = ReadConfusion(node.At("confusion"));
   }
   if (node.Has("flicker")) {
     spec.flicker = ReadProbability(node.At("flicker"));
@@ -118,21 +150,7 @@ SegmentationSpec ParseSegmentation(const JsonNode& node) {
   if (node.Has("strength")) {
     spec.strength = ReadNonNegative(node.At("strength"));
   }
-  if (spec.perfect()) {
-    // Noise under "perfect" would be silently ignored; say so instead. Off
-    // values are fine, so that ToJson's echo reads back.
-    const char* noisy_key = spec.flip != 0.0           ? "flip"
-                            : spec.jitter != 0         ? "jitter"
-                            : spec.false_blobs != 0.0  ? "false_blobs"
-                            : spec.missed_blobs != 0.0 ? "missed_blobs"
-                            : !spec.confusion.empty()  ? "confusion"
-                            : spec.flicker != 0.0      ? "flicker"
-                                                       : nullptr;
-    if (noisy_key != nullptr) {
-      node.At(noisy_key).Fail(
-          "the perfect model has no noise (use \"model\": \"noisy\")");
-    }
-  }
+  ExpectNoNoiseIfPerfect(node, spec);
   return spec;
 }
 
