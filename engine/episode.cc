@@ -14,25 +14,17 @@ namespace povbench {
 namespace {
 
 // Reference geometry for planners that ask for it, in the body frame.
-std::vector<ReferenceObstacle> ReferenceObstacles(const World& world,
-                                                  double radius) {
+std::vector<Shape> ReferenceObstacles(const World& world, double radius) {
   const Pose2 pose = world.robot_pose();
-  std::vector<ReferenceObstacle> out;
-  for (const ObstacleShape& s : world.ObstaclesNear(pose.xy(), radius)) {
-    ReferenceObstacle r;
-    r.is_circle = s.is_circle;
-    r.center = pose.Inverse(s.center);
-    r.radius = s.radius;
-    for (const Eigen::Vector2d& p : s.polygon) {
-      r.polygon.push_back(pose.Inverse(p));
-    }
-    out.push_back(std::move(r));
+  std::vector<Shape> out;
+  for (const ObstaclePiece& piece : world.ObstaclesNear(pose.xy(), radius)) {
+    out.push_back(piece.shape.InFrameOf(pose));
   }
   return out;
 }
 
 // Why an action is refused, or nullopt.
-std::optional<std::string> CheckAction(const Action& a, const RobotLimits& r) {
+std::optional<std::string> CheckAction(const Action& a, const RobotSpec& r) {
   if (!std::isfinite(a.v) || !std::isfinite(a.omega)) {
     return "the planner returned a non-finite action (v=" +
            std::to_string(a.v) + ", omega=" + std::to_string(a.omega) + ")";
@@ -89,11 +81,9 @@ class EpisodeRun {
     if (needs_.camera()) {
       renderer_ = std::make_unique<CameraRenderer>(camera_);
     }
-    const RobotSpec& robot = scenario_.robot;
     obs_.camera = &camera_;
     obs_.goal_tolerance = scenario_.episodes.goal_tolerance;
-    obs_.robot = {robot.footprint, robot.v_max, robot.omega_max, robot.a_max,
-                  robot.alpha_max};
+    obs_.robot = scenario_.robot;
     obs_.dt = control_dt_;
   }
 
@@ -245,7 +235,7 @@ class EpisodeRun {
   std::unique_ptr<CameraRenderer> renderer_;
   CameraFrame frame_;
   Observation obs_;
-  std::vector<ReferenceObstacle> reference_;
+  std::vector<Shape> reference_;
   PlannerTrace trace_;
   std::vector<double> wall_ms_, cpu_ms_;
   Action action_;

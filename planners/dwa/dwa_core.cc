@@ -9,8 +9,8 @@ namespace povbench::dwa {
 
 using Eigen::Vector2d;
 
-Window DynamicWindow(double v, double omega, const RobotLimits& robot,
-                     double dt, double v_min) {
+Window DynamicWindow(double v, double omega, const RobotSpec& robot, double dt,
+                     double v_min) {
   Window w;
   w.v_lo = std::max(v_min, v - robot.a_max * dt);
   w.v_hi = std::min(robot.v_max, v + robot.a_max * dt);
@@ -43,7 +43,7 @@ std::vector<double> Samples(double lo, double hi, int n) {
 
 // Candidate (cv, cw): its arc's poses (into *poses), clearance and, when
 // it cannot stop before the first contact, its rejection.
-Candidate RollOut(const DwaConfig& config, const RobotLimits& robot, double dt,
+Candidate RollOut(const DwaConfig& config, const RobotSpec& robot, double dt,
                   double cv, double cw, double hx, double hy,
                   const ObstacleField& field, std::vector<FootprintPose>* poses,
                   std::vector<double>* clearances) {
@@ -130,7 +130,7 @@ double DwaConfig::*WeightOf(const std::string& critic) {
 
 // No admissible arc: turn in place towards the side whose rotation keeps
 // more clearance (tie: towards the goal).
-Action TurnInPlace(const DwaConfig& config, const RobotLimits& robot,
+Action TurnInPlace(const DwaConfig& config, const RobotSpec& robot,
                    const Vector2d& goal, double hx, double hy,
                    const ObstacleField& field) {
   const double probe = 0.35;  // rad, about 20 degrees
@@ -174,7 +174,7 @@ double DwaDecision::CriticValue(size_t i, const std::string& name) const {
 }
 
 DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
-                   const RobotLimits& robot, double v, double omega, double dt,
+                   const RobotSpec& robot, double v, double omega, double dt,
                    const Vector2d& goal, double goal_tolerance,
                    const ObstacleField& field) {
   DwaDecision decision;
@@ -218,7 +218,7 @@ DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
   return decision;
 }
 
-DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
+DwaDecision Decide(const DwaConfig& config, const RobotSpec& robot, double v,
                    double omega, double dt, const Vector2d& goal,
                    double goal_tolerance, const ObstacleField& field) {
   return Decide(config, MakeCritics(config), robot, v, omega, dt, goal,

@@ -55,8 +55,8 @@ std::vector<Critic> MakeCritics(const DwaConfig& config);
 struct Window {
   double v_lo, v_hi, omega_lo, omega_hi;
 };
-Window DynamicWindow(double v, double omega, const RobotLimits& robot,
-                     double dt, double v_min);
+Window DynamicWindow(double v, double omega, const RobotSpec& robot, double dt,
+                     double v_min);
 
 enum class Rejection { kNone, kCollision };
 
@@ -97,11 +97,11 @@ struct DwaDecision {
 // in place towards the side whose in-place rotation keeps more clearance;
 // at the goal it stops.
 DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
-                   const RobotLimits& robot, double v, double omega, double dt,
+                   const RobotSpec& robot, double v, double omega, double dt,
                    const Eigen::Vector2d& goal, double goal_tolerance,
                    const ObstacleField& field);
 // The same with MakeCritics(config).
-DwaDecision Decide(const DwaConfig& config, const RobotLimits& robot, double v,
+DwaDecision Decide(const DwaConfig& config, const RobotSpec& robot, double v,
                    double omega, double dt, const Eigen::Vector2d& goal,
                    double goal_tolerance, const ObstacleField& field);
 

@@ -8,71 +8,21 @@
 #include <limits>
 #include <stdexcept>
 
+#include "world/sensors/segmentation_sampling.h"
+
 namespace povbench {
 namespace {
+
+using segmentation_sampling::Gap;
+using segmentation_sampling::GapScale;
+using segmentation_sampling::Poisson;
+using segmentation_sampling::RunEnd;
 
 constexpr int kMaxJitter = 1 << 20;
 // Rates that add up to 1 in decimal may exceed it by rounding.
 constexpr double kRateSlack = 1e-9;
 // Marks a column whose current row is not uniform along its row window.
 constexpr int kNoRun = std::numeric_limits<int>::max();
-
-// Geometric gaps: the number of failures before each success in
-// Bernoulli(p) trials is floor(log U / log(1 - p)) with U uniform in
-// (0, 1], one draw for a whole run of unchanged pixels. GapScale(p) is the
-// 1 / log(1 - p) that Gap() multiplies by, computed once per model; it is
-// 0 for p = 1, so that every gap is 0.
-double GapScale(double p) {
-  return p >= 1.0 ? 0.0 : 1.0 / std::log1p(-p);
-}
-
-int64_t Gap(double scale, Rng* rng) {
-  const double gap = std::floor(std::log(1.0 - rng->Uniform()) * scale);
-  // A gap beyond any image saturates instead of overflowing the cast.
-  return gap < 1e18 ? static_cast<int64_t>(gap) : int64_t{1} << 60;
-}
-
-// The end of the run of bytes equal to p[i] in p[i, n), eight bytes at a
-// time: label images are mostly long runs.
-size_t RunEnd(const uint8_t* p, size_t i, size_t n) {
-  const uint64_t pattern = 0x0101010101010101ULL * p[i];
-  size_t j = i + 1;
-  for (; j + 8 <= n; j += 8) {
-    uint64_t word;
-    std::memcpy(&word, p + j, sizeof(word));
-    const uint64_t diff = word ^ pattern;
-    if (diff != 0) {
-      if constexpr (std::endian::native == std::endian::little) {
-        return j + std::countr_zero(diff) / 8;
-      } else {
-        return j + std::countl_zero(diff) / 8;
-      }
-    }
-  }
-  while (j < n && p[j] == p[i]) {
-    ++j;
-  }
-  return j;
-}
-
-// Poisson(lambda) by Knuth's product of uniforms, in pieces of at most 16
-// (a sum of independent Poisson variables is Poisson) so that exp(-piece)
-// stays far from underflow. O(lambda) draws, less than the blobs then cost
-// to paint.
-int Poisson(double lambda, Rng* rng) {
-  int count = 0;
-  while (lambda > 0.0) {
-    const double piece = std::min(lambda, 16.0);
-    lambda -= piece;
-    const double limit = std::exp(-piece);
-    double product = rng->Uniform();
-    while (product > limit) {
-      ++count;
-      product *= rng->Uniform();
-    }
-  }
-  return count;
-}
 
 bool IsProbability(double p) {
   return p >= 0.0 && p <= 1.0;
@@ -264,11 +214,63 @@ void SegmentationModel::PaintBlobs(double expected, bool missed, Rng* rng) {
   }
 }
 
-void SegmentationModel::Jitter(Rng* rng) {
+// Marks the pixels of one source row whose row window stays inside their
+// run.
+void SegmentationModel::MarkUniformRow(const uint8_t* row,
+                                       uint8_t* mark) const {
+  const int w = out_.cols;
+  const int j = jitter_;
+  for (int a = 0; a < w;) {
+    const int end = static_cast<int>(RunEnd(row, a, w));
+    // In the run [a, end), the pixels whose clamped window [u - j, u + j]
+    // stays inside it.
+    const int lo = std::min(a == 0 ? 0 : a + j, end);
+    const int hi = std::max(end == w ? end : end - j, lo);
+    std::fill(mark + a, mark + lo, 0);
+    std::fill(mark + lo, mark + hi, 1);
+    std::fill(mark + hi, mark + end, 0);
+    a = end;
+  }
+}
+
+// Jitters the pixels of row r whose window is not uniform.
+void SegmentationModel::JitterRow(int r, Rng* rng) {
   const int w = out_.cols;
   const int h = out_.rows;
   const int j = jitter_;
   const uint64_t span = 2 * static_cast<uint64_t>(j) + 1;
+  // The pixels of row r that may change, as a byte mask: mostly 0, so
+  // it is scanned eight bytes at a time.
+  const int first = std::max(0, r - j);
+  const int* __restrict start = run_start_.data();
+  uint8_t* __restrict may_change = may_change_.data();
+  for (int u = 0; u < w; ++u) {
+    may_change[u] = start[u] > first;
+  }
+  uint8_t* out = out_.ptr<uint8_t>(r);
+  for (int u = 0; u < w;) {
+    const int end = static_cast<int>(RunEnd(may_change, u, w));
+    if (may_change[u] == 0) {
+      u = end;
+      continue;
+    }
+    for (; u < end; ++u) {
+      // Multiply-shift on each 32-bit half: offsets uniform in [-j, j]
+      // to within (2j + 1) / 2^32.
+      const uint64_t bits = rng->NextU64();
+      const int dx =
+          static_cast<int>(((bits & 0xffffffffULL) * span) >> 32) - j;
+      const int dy = static_cast<int>(((bits >> 32) * span) >> 32) - j;
+      out[u] = source_.ptr<uint8_t>(
+          std::clamp(r + dy, 0, h - 1))[std::clamp(u + dx, 0, w - 1)];
+    }
+  }
+}
+
+void SegmentationModel::Jitter(Rng* rng) {
+  const int w = out_.cols;
+  const int h = out_.rows;
+  const int j = jitter_;
   out_.copyTo(source_);
   // A pixel's clamped (2j + 1)^2 window is uniform when every row of it is
   // uniform along the row window and those rows share one label. Rows are
@@ -281,50 +283,9 @@ void SegmentationModel::Jitter(Rng* rng) {
   run_start_.assign(w, kNoRun);
   row_uniform_.assign(2 * static_cast<size_t>(w), 0);
   may_change_.resize(w);
-  auto mark_row = [&](const uint8_t* row, uint8_t* mark) {
-    for (int a = 0; a < w;) {
-      const int end = static_cast<int>(RunEnd(row, a, w));
-      // In the run [a, end), the pixels whose clamped window [u - j, u + j]
-      // stays inside it.
-      const int lo = std::min(a == 0 ? 0 : a + j, end);
-      const int hi = std::max(end == w ? end : end - j, lo);
-      std::fill(mark + a, mark + lo, 0);
-      std::fill(mark + lo, mark + hi, 1);
-      std::fill(mark + hi, mark + end, 0);
-      a = end;
-    }
-  };
-  auto decide = [&](int r) {
-    // The pixels of row r that may change, as a byte mask: mostly 0, so
-    // it is scanned eight bytes at a time.
-    const int first = std::max(0, r - j);
-    const int* __restrict start = run_start_.data();
-    uint8_t* __restrict may_change = may_change_.data();
-    for (int u = 0; u < w; ++u) {
-      may_change[u] = start[u] > first;
-    }
-    uint8_t* out = out_.ptr<uint8_t>(r);
-    for (int u = 0; u < w;) {
-      const int end = static_cast<int>(RunEnd(may_change, u, w));
-      if (may_change[u] == 0) {
-        u = end;
-        continue;
-      }
-      for (; u < end; ++u) {
-        // Multiply-shift on each 32-bit half: offsets uniform in [-j, j]
-        // to within (2j + 1) / 2^32.
-        const uint64_t bits = rng->NextU64();
-        const int dx =
-            static_cast<int>(((bits & 0xffffffffULL) * span) >> 32) - j;
-        const int dy = static_cast<int>(((bits >> 32) * span) >> 32) - j;
-        out[u] = source_.ptr<uint8_t>(
-            std::clamp(r + dy, 0, h - 1))[std::clamp(u + dx, 0, w - 1)];
-      }
-    }
-  };
   for (int v = 0; v < h; ++v) {
     uint8_t* mark = &row_uniform_[(v & 1) * static_cast<size_t>(w)];
-    mark_row(source_.ptr<uint8_t>(v), mark);
+    MarkUniformRow(source_.ptr<uint8_t>(v), mark);
     // Row 0 finds the marks above all 0, so every run starts there. Byte
     // pointers may alias anything; __restrict lets the selects vectorise.
     const uint8_t* __restrict here = mark;
@@ -339,11 +300,11 @@ void SegmentationModel::Jitter(Rng* rng) {
       start[u] = here[u] == 0 ? kNoRun : (continues ? start[u] : v);
     }
     if (v - j >= 0) {
-      decide(v - j);
+      JitterRow(v - j, rng);
     }
   }
   for (int r = std::max(0, h - j); r < h; ++r) {
-    decide(r);
+    JitterRow(r, rng);
   }
 }
 

@@ -91,7 +91,7 @@ TEST(Critics, VelocityAloneDrivesTheFastestAdmissibleArc) {
   config.omega_samples = 3;
   const motion::PointObstacleField none({Eigen::Vector2d(50, 50)});
   const DwaDecision d =
-      Decide(config, RobotLimits{}, 0.0, 0.0, 0.1, {0.0, 5.0}, 0.5, none);
+      Decide(config, RobotSpec{}, 0.0, 0.0, 0.1, {0.0, 5.0}, 0.5, none);
   ASSERT_EQ(d.critic_names, std::vector<std::string>{"velocity"});
   ASSERT_GE(d.best, 0);
   EXPECT_DOUBLE_EQ(d.candidates[d.best].v, 0.1);
