@@ -11,7 +11,7 @@
 
 namespace povbench {
 
-// What a planner sees at one control tick (DESIGN.md section 5). Images
+// What a planner sees at one control tick (docs/architecture.md). Images
 // are filled only when the planner declares it needs them; they are views
 // the harness owns for the duration of the call.
 struct Observation {

@@ -113,7 +113,8 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
                      "plugin ABI version " + std::to_string(version) +
                          ", but this povbench speaks version " +
                          std::to_string(POVBENCH_PLUGIN_ABI_VERSION) +
-                         "; rebuild the plugin against planners/plugin_abi.h");
+                         "; rebuild the plugin against this povbench's "
+                         "povbench/plugin_abi.h");
   }
   size_t count = 0;
   const PovbenchPlannerInfo* infos = Symbol<PovbenchPlannersFn>(

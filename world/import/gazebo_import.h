@@ -36,7 +36,7 @@ struct GazeboImportOptions {
 };
 
 struct GazeboImport {
-  nlohmann::ordered_json scenario;  // Keys in the order of DESIGN.md.
+  nlohmann::ordered_json scenario;  // Keys in the order of docs/formats.md.
   int cylinders = 0;
   int boxes = 0;
   // What was left out, by reason ("collision of a non-static link",

@@ -17,7 +17,7 @@
 
 namespace povbench {
 
-// A scenario (`povbench.scenario/1`, DESIGN.md section 4) as validated
+// A scenario (`povbench.scenario/1`, docs/formats.md) as validated
 // structs. LoadScenario() reads and checks a file, runs the generators and
 // leaves every obstacle explicit, so the rest of povbench never sees the
 // generator again.

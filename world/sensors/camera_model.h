@@ -6,7 +6,7 @@
 
 namespace povbench {
 
-// What a scenario says of the camera (DESIGN.md section 3 defaults). The
+// What a scenario says of the camera (docs/formats.md, camera). The
 // intrinsics come from hfov_deg unless fx (and optionally fy, cx, cy) are
 // given; negative values mean "not given".
 struct CameraSpec {

@@ -11,7 +11,7 @@
 
 namespace povbench {
 
-// The segmentation model Gamma (DESIGN.md section 3): what an off-the-shelf
+// The segmentation model Gamma (the paper's segmenter): what an off-the-shelf
 // segmenter would make of the rendered labels. `perfect` passes them on;
 // `noisy` applies the error models below whose strength is not 0. Every
 // strength defaults to 0 (off). Navigability is the scenario's.
