@@ -1,7 +1,8 @@
 // An example external planner, built as a shared library and loaded with
 // `povbench run --plugin build/libpovbench_goal_seeker.so`. It turns towards
 // the goal and drives while the ground just ahead is navigable: a template
-// for your own plugin (see planners/api/plugin_abi.h, installed as povbench/plugin_abi.h), not a good planner.
+// for your own plugin (see planners/api/plugin_abi.h, installed as
+// povbench/plugin_abi.h), not a good planner.
 #include <cmath>
 #include <cstdio>
 #include <new>
