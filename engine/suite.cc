@@ -102,6 +102,127 @@ Suite LoadSuiteOrScenario(const std::string& file,
   return ParseSuiteOrScenario(ParseJsonFile(file), file, registry);
 }
 
+namespace {
+
+// A bare scenario: every registered planner's default variants.
+Suite BareScenarioSuite(const nlohmann::json& doc, const std::string& file,
+                        const PlannerRegistry& registry, Suite suite) {
+  ParseScenario(doc, file);
+  suite.name = JsonNode(doc, file, "").StringOr("name", file);
+  suite.scenarios.push_back({file, doc});
+  for (const PlannerInfo& info : registry.planners()) {
+    for (const VariantSpec& variant : info.DefaultVariants()) {
+      suite.planners.push_back(MakeVariant(
+          variant.name, info.type, variant.params, registry, file, "planners"));
+    }
+  }
+  return suite;
+}
+
+void ReadRunOptions(const JsonNode& root, Suite* suite) {
+  if (root.Has("overrides")) {
+    root.At("overrides").ExpectObject();
+    suite->overrides = root.raw()["overrides"];
+  }
+  if (root.Has("seed")) {
+    const int seed = root.At("seed").Int();
+    if (seed < 0) {
+      root.At("seed").Fail("must be >= 0");
+    }
+    suite->seed = static_cast<uint64_t>(seed);
+  }
+  suite->record_trajectories = root.BoolOr("record_trajectories", false);
+  if (root.Has("segmentation")) {
+    suite->segmentation = ParseSegmentation(root.At("segmentation"));
+  }
+  if (root.Has("odometry")) {
+    suite->odometry = ParseOdometry(root.At("odometry"));
+  }
+}
+
+void ReadScenarios(const JsonNode& scenarios, const std::string& file,
+                   Suite* suite) {
+  if (scenarios.ArraySize() == 0) {
+    scenarios.Fail("a suite needs at least one scenario");
+  }
+  const std::filesystem::path base = std::filesystem::path(file).parent_path();
+  std::set<std::string> names;
+  for (const JsonNode& s : scenarios.Elements()) {
+    const std::string path = (base / s.String()).lexically_normal().string();
+    nlohmann::json scenario_doc =
+        LoadScenarioDocument(path, suite->overrides, file, s.path());
+    const std::string name = scenario_doc.value("name", path);
+    if (!names.insert(name).second) {
+      s.Fail("two scenarios are named \"" + name + "\"");
+    }
+    suite->scenarios.push_back({path, std::move(scenario_doc)});
+  }
+}
+
+// A planner entry's parameters: those of the type's declared variant of
+// the same name (so that {"name": "povnav+", "type": "povnav"} is the
+// planner's own povnav+), with the entry's own params on top.
+nlohmann::json EntryParams(const JsonNode& p, const PlannerInfo& info,
+                           const std::string& name) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const VariantSpec& v : info.DefaultVariants()) {
+    if (v.name == name) {
+      params = v.params;
+    }
+  }
+  if (p.Has("params")) {
+    p.At("params").ExpectObject();
+    params.merge_patch(p.raw()["params"]);
+  }
+  return params;
+}
+
+// Checks each swept value on its own first, so that an unknown name or a
+// bad value is reported where it is written (planners[i].sweep.w1), not at
+// the variant's params, where it does not appear.
+void CheckSweepValues(const JsonNode& p, const PlannerInfo& info,
+                      const std::string& file) {
+  const nlohmann::json& sweep = p.raw()["sweep"];
+  for (auto it = sweep.begin(); it != sweep.end(); ++it) {
+    for (const nlohmann::json& value : it.value()) {
+      nlohmann::json one = nlohmann::json::object();
+      one[it.key()] = value;
+      ResolveParams(info.params, one, file, p.path() + ".sweep");
+    }
+  }
+}
+
+void ReadPlanners(const JsonNode& planners, const std::string& file,
+                  const PlannerRegistry& registry, Suite* suite) {
+  if (planners.ArraySize() == 0) {
+    planners.Fail("a suite needs at least one planner");
+  }
+  std::set<std::string> variant_names;
+  for (const JsonNode& p : planners.Elements()) {
+    p.ExpectOnlyKeys({"name", "type", "params", "sweep"});
+    const std::string type = p.At("type").String();
+    const PlannerInfo& info = registry.Get(type, file, p.path() + ".type");
+    const std::string name = p.StringOr("name", info.DefaultVariantName());
+    const nlohmann::json params = EntryParams(p, info, name);
+    std::vector<std::pair<std::string, nlohmann::json>> variants = {
+        {name, params}};
+    if (p.Has("sweep")) {
+      variants = ExpandSweep(name, params, p.raw()["sweep"], file,
+                             p.path() + ".sweep");
+      CheckSweepValues(p, info, file);
+    }
+    for (auto& [variant_name, variant_params] : variants) {
+      if (!variant_names.insert(variant_name).second) {
+        p.Fail("two planner variants are named \"" + variant_name + "\"");
+      }
+      suite->planners.push_back(MakeVariant(variant_name, type, variant_params,
+                                            registry, file, p.path()));
+    }
+  }
+}
+
+}  // namespace
+
 Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
                            const PlannerRegistry& registry) {
   const JsonNode root(doc, file, "");
@@ -111,18 +232,7 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
   suite.file = file;
   suite.source = doc;
   if (schema == kScenarioSchema) {
-    // A bare scenario: every registered planner with its defaults.
-    ParseScenario(doc, file);
-    suite.name = root.StringOr("name", file);
-    suite.scenarios.push_back({file, doc});
-    for (const PlannerInfo& info : registry.planners()) {
-      for (const VariantSpec& variant : info.DefaultVariants()) {
-        suite.planners.push_back(MakeVariant(variant.name, info.type,
-                                             variant.params, registry, file,
-                                             "planners"));
-      }
-    }
-    return suite;
+    return BareScenarioSuite(doc, file, registry, std::move(suite));
   }
   if (schema != kSuiteSchema) {
     root.At("schema").Fail("expected \"" + std::string(kSuiteSchema) +
@@ -134,79 +244,9 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
                        "record_trajectories"});
   suite.name = root.At("name").String();
   suite.description = root.StringOr("description", "");
-  if (root.Has("overrides")) {
-    root.At("overrides").ExpectObject();
-    suite.overrides = doc["overrides"];
-  }
-  if (root.Has("seed")) {
-    const int seed = root.At("seed").Int();
-    if (seed < 0) {
-      root.At("seed").Fail("must be >= 0");
-    }
-    suite.seed = static_cast<uint64_t>(seed);
-  }
-  suite.record_trajectories = root.BoolOr("record_trajectories", false);
-  if (root.Has("segmentation")) {
-    suite.segmentation = ParseSegmentation(root.At("segmentation"));
-  }
-  if (root.Has("odometry")) {
-    suite.odometry = ParseOdometry(root.At("odometry"));
-  }
-  const std::filesystem::path base = std::filesystem::path(file).parent_path();
-  const JsonNode scenarios = root.At("scenarios");
-  if (scenarios.ArraySize() == 0) {
-    scenarios.Fail("a suite needs at least one scenario");
-  }
-  std::set<std::string> names;
-  for (const JsonNode& s : scenarios.Elements()) {
-    const std::string path = (base / s.String()).lexically_normal().string();
-    nlohmann::json scenario_doc =
-        LoadScenarioDocument(path, suite.overrides, file, s.path());
-    const std::string name = scenario_doc.value("name", path);
-    if (!names.insert(name).second) {
-      s.Fail("two scenarios are named \"" + name + "\"");
-    }
-    suite.scenarios.push_back({path, std::move(scenario_doc)});
-  }
-  const JsonNode planners = root.At("planners");
-  if (planners.ArraySize() == 0) {
-    planners.Fail("a suite needs at least one planner");
-  }
-  std::set<std::string> variant_names;
-  for (const JsonNode& p : planners.Elements()) {
-    p.ExpectOnlyKeys({"name", "type", "params", "sweep"});
-    const std::string type = p.At("type").String();
-    const std::string name = p.StringOr(
-        "name",
-        registry.Get(type, file, p.path() + ".type").DefaultVariantName());
-    const nlohmann::json params =
-        p.Has("params") ? p.raw()["params"] : nlohmann::json::object();
-    std::vector<std::pair<std::string, nlohmann::json>> variants = {
-        {name, params}};
-    if (p.Has("sweep")) {
-      variants = ExpandSweep(name, params, p.raw()["sweep"], file,
-                             p.path() + ".sweep");
-      // Check each swept value on its own first, so that an unknown name or
-      // a bad value is reported where it is written (planners[i].sweep.w1),
-      // not at the variant's params, where it does not appear.
-      const PlannerInfo& info = registry.Get(type, file, p.path() + ".type");
-      const nlohmann::json& sweep = p.raw()["sweep"];
-      for (auto it = sweep.begin(); it != sweep.end(); ++it) {
-        for (const nlohmann::json& value : it.value()) {
-          nlohmann::json one = nlohmann::json::object();
-          one[it.key()] = value;
-          ResolveParams(info.params, one, file, p.path() + ".sweep");
-        }
-      }
-    }
-    for (auto& [variant_name, variant_params] : variants) {
-      if (!variant_names.insert(variant_name).second) {
-        p.Fail("two planner variants are named \"" + variant_name + "\"");
-      }
-      suite.planners.push_back(MakeVariant(variant_name, type, variant_params,
-                                           registry, file, p.path()));
-    }
-  }
+  ReadRunOptions(root, &suite);
+  ReadScenarios(root.At("scenarios"), file, &suite);
+  ReadPlanners(root.At("planners"), file, registry, &suite);
   return suite;
 }
 

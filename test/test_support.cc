@@ -36,10 +36,8 @@ EpisodeResult RunTestEpisode(const Scenario& scenario,
   const ParamValues values =
       ResolveParams(info.params, params, "test", "params");
   const RobotSpec& r = scenario.robot;
-  const PlannerContext context{
-      CameraModel(scenario.camera),
-      {r.footprint, r.v_max, r.omega_max, r.a_max, r.alpha_max},
-      1.0 / r.control_rate};
+  const PlannerContext context{CameraModel(scenario.camera), r,
+                               1.0 / r.control_rate};
   auto planner = info.create(values, context);
   const TerrainMap terrain(scenario);
   EpisodeSetup setup;

@@ -14,14 +14,16 @@ const ConfigTable<IdwaConfig>& IdwaConfig::Table() {
           .Include(&C::dwa, dwa::DwaConfig::Table())
           .Include(&C::mask, MaskFilterConfig::Table())
           .Number("memory", &C::memory, 0.0, 60.0,
-                  "s obstacle points that left the view are remembered (0: "
-                  "only what is in view; the same memory as POVNav's "
-                  "safety_memory)");
+                  "addition: s obstacle points that left the view are "
+                  "remembered (0: only what is in view, the paper's i-DWA; "
+                  "the same memory as POVNav+'s safety_memory)");
   return table;
 }
 
 std::vector<VariantSpec> IdwaPlanner::DefaultVariants() {
-  return {{"i-dwa"}};
+  // i-dwa: the paper's baseline. i-dwa+: with povbench's memory of the
+  // obstacle points that left the view.
+  return {{"i-dwa"}, {"i-dwa+", {{"memory", 10.0}}}};
 }
 
 IdwaPlanner::IdwaPlanner(const Config& config, const PlannerContext& context)

@@ -19,7 +19,7 @@ struct IdwaConfig {
       .heading_weight = 0.2, .clearance_weight = 0.1, .velocity_weight = 1.0};
   MaskFilterConfig mask;
   // s obstacle points that left the view are remembered.
-  double memory = 10.0;
+  double memory = 0.0;  // s; an addition (i-dwa+), off in the paper's
 
   static const ConfigTable<IdwaConfig>& Table();
   void Validate() const { Table().Check(*this); }

@@ -7,6 +7,7 @@ add_library(povbench_povnav
   pareto.cc
   pog.cc
   povnav_config.cc
+  povnav_hog.cc
   povnav_planner.cc
   safety_governor.cc
   servo.cc

@@ -14,31 +14,42 @@ enum class PovNavVariant { kFull, kNoPareto, kPog, kHogDirect };
 
 // POVNav's parameters; Table() documents each (see also
 // planners/povnav/README.md). Distances in metres become the paper's
-// pixel proximities through the camera's calibration.
+// pixel proximities through the camera's calibration. The defaults are the
+// paper's planner: every povbench addition is off (a test pins it); the
+// variant `povnav+` (PovNavPlanner::DefaultVariants) switches them on.
 struct PovNavConfig {
   PovNavVariant variant = PovNavVariant::kFull;
   double w1 = 1.0;
   double w2 = 2.0;
-  double w_persist = 0.5;
   double footprint_margin = 0.30;  // m
   MaskFilterConfig mask;
   int max_shift = 3;
   double lookahead = 1.5;    // m
   double lambda0 = 2.5;      // m
   double lambda_stop = 1.0;  // m
-  double min_subgoal = 1.5;  // m
-  double phi_stop = 1.5;     // rad
   double k_p = 0.8;          // 1/s
   double k_d = 0.2;
-  double tau = 0.2;              // s
-  double min_turn_radius = 0.0;  // m
-  bool safety = true;
+  double tau = 0.2;  // s
+  // The speed profile (the authors' code): at most max_speed, and at most
+  // goal_speed_gain times the distance to the goal.
+  double max_speed = 0.5;        // m/s
+  double goal_speed_gain = 0.4;  // 1/s; 0: off
+  double speed = 1.0;            // fraction of v_max
+  double turn_rate = 0.8;        // fraction of omega_max
+
+  // povbench's additions, each off by default (the paper's planner).
+  double w_persist = 0.0;          // HOG persistence
+  double min_subgoal = 0.0;        // m; 0: any horizon pixel is a sub-goal
+  bool feasible_pareto = false;    // Pareto set over feasible pixels only
+  bool servo_jacobian = false;     // calibrated interaction term in omega
+  double phi_stop = 0.0;           // rad; 0: v does not slow with |phi|
+  double min_turn_radius = 0.0;    // m; 0: off
+  double behind_hysteresis = 0.0;  // rad; 0: no latch
+  bool blocked_turn = false;       // side rule and latch when blocked
+  bool safety = false;             // the safety governor
   double safety_horizon = 1.5;     // s
-  double safety_memory = 10.0;     // s
-  double speed = 1.0;              // fraction of v_max
-  double turn_rate = 0.8;          // fraction of omega_max
-  double final_approach = 2.5;     // m
-  double behind_hysteresis = 0.6;  // rad
+  double safety_memory = 0.0;      // s
+  double final_approach = 0.0;     // m; 0: off
 
   static const ConfigTable<PovNavConfig>& Table();
   // Throws ParamError naming the first field out of its range.

@@ -10,6 +10,7 @@
 #include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/planning_frame.h"
+#include "planners/povnav/pog.h"
 #include "planners/povnav/povnav_config.h"
 #include "planners/povnav/safety_governor.h"
 #include "planners/povnav/servo.h"
@@ -39,12 +40,36 @@ class PovNavPlanner : public Planner {
  private:
   // The paper's pipeline; Act() passes its command through the governor.
   Action Decide(const Observation& observation, PlannerTrace* trace);
+  // Stages 1, 2 and 6a: the horizon, the POG and lambda, traced.
+  povnav::Pog SeeHorizon(const Observation& o, double theta,
+                         PlannerTrace* trace, double* lambda);
+  // A goal behind (POG on the bottom border) turns the robot in place.
+  bool TurnsToGoal(const povnav::Pog& pog, double theta) const;
+  Action TurnToGoal(double theta, PlannerTrace* trace);
+  // Stages 3-4: the HOG among the horizon pixels, or nullopt.
+  std::optional<povnav::HorizonPixel> ChooseHog(const povnav::Pog& pog,
+                                                const Observation& o,
+                                                PlannerTrace* trace);
+  // Stages 5-7: the visual path to the HOG, phi and the servo.
+  Action FollowHog(const povnav::HorizonPixel& hog, double lambda, double theta,
+                   const Observation& o, PlannerTrace* trace);
+  Action Servo(double lambda, double phi, const Eigen::Vector2d& aim,
+               const Observation& o);
   Action Blocked(double theta, PlannerTrace* trace);
   std::optional<Eigen::Vector2d> PredictPreviousHog(const Observation& o) const;
-  // The HOG candidates (indices into *pixels) of the variant.
-  std::vector<size_t> Candidates(
+  // The HOG candidates (indices into *pixels) of the variant, with the
+  // Pareto set over the footprint-feasible pixels (feasible_pareto).
+  std::vector<size_t> FeasibleCandidates(
       double goal_angle, const std::optional<Eigen::Vector2d>& previous,
       std::vector<povnav::HorizonPixel>* pixels) const;
+  // The paper's order: the Pareto set of the whole horizon (Remark 1), then
+  // the best-scoring member (eq. 5) that the footprint can reach.
+  std::optional<size_t> ParetoThenReachable(
+      const povnav::Pog& pog, const std::optional<Eigen::Vector2d>& previous,
+      std::vector<povnav::HorizonPixel>* pixels,
+      std::vector<size_t>* pareto) const;
+  bool Feasible(const povnav::HorizonPixel& px,
+                const std::optional<Eigen::Vector2d>& previous) const;
   // The goal's pixel (on the bottom row when the goal is in the blind zone
   // below the image) when a body-wide corridor to it lies on navigable
   // ground (goal_corridor.h), within final_approach.
@@ -58,30 +83,28 @@ class PovNavPlanner : public Planner {
                        const Observation& o, PlannerTrace* trace);
   bool FarEnough(const Eigen::Vector2d& p,
                  const std::optional<Eigen::Vector2d>& previous) const;
+  Action Governed(const Action& desired, const Observation& o,
+                  PlannerTrace* trace);
 
   // A candidate within this fraction of the diagonal of the predicted
   // previous HOG counts as the same sub-goal.
   static constexpr double kTrackRadius = 0.05;
-
-  PlannerContext context_;
-  Variant variant_;
-  povnav::HogWeights weights_;
-  povnav::PlanningFrame frame_;
-  povnav::RowClearance clearance_;
-  int max_shift_;
-  int lookahead_row_;
-  double turn_rate_;
-  double behind_hysteresis_;
-  bool safety_;
-  double final_approach_m_;
-  MaskFilter mask_filter_;
-  povnav::GovernorConfig governor_;
   // Horizon points farther than this cannot be reached within the
   // governor's horizon.
   static constexpr double kGovernorRange = 4.0;
   // Remembered points farther than this are behind the robot's concerns:
   // it turns past what is beside it.
   static constexpr double kMemoryRange = 2.0;
+
+  PlannerContext context_;
+  Config config_;
+  povnav::HogWeights weights_;
+  povnav::PlanningFrame frame_;
+  povnav::RowClearance clearance_;
+  int lookahead_row_;
+  double turn_rate_;
+  MaskFilter mask_filter_;
+  povnav::GovernorConfig governor_;
   motion::PointMemory memory_;
   povnav::VisualServo servo_;
   double min_hog_distance_;  // px: min_subgoal as a pixel distance.

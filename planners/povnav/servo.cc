@@ -6,7 +6,7 @@
 namespace povbench::povnav {
 
 Action VisualServo::Step(double lambda, double phi, double dt,
-                         double phi_per_yaw) {
+                         double phi_per_yaw, double goal_distance) {
   const ServoGains& g = gains_;
   if (has_previous_ && dt > 0.0) {
     const double raw = (phi - previous_phi_) / dt;
@@ -22,9 +22,14 @@ Action VisualServo::Step(double lambda, double phi, double dt,
   const double proximity =
       std::clamp((lambda - g.lambda_stop) / span, 0.0, 1.0);
   const double alignment =
-      std::clamp(1.0 - std::abs(phi) / g.phi_stop, 0.0, 1.0);
+      g.phi_stop > 0.0 ? std::clamp(1.0 - std::abs(phi) / g.phi_stop, 0.0, 1.0)
+                       : 1.0;
+  const double v_cap =
+      g.goal_speed_gain > 0.0
+          ? std::min(g.v_max, g.goal_speed_gain * goal_distance)
+          : g.v_max;
   Action a;
-  a.v = g.v_max * proximity * alignment;
+  a.v = v_cap * proximity * alignment;
   const double jacobian = std::max(phi_per_yaw, 1e-3);
   a.omega = std::clamp((g.k_p * phi + g.k_d * derivative_) / jacobian,
                        -g.omega_max, g.omega_max);

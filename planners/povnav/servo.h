@@ -6,8 +6,9 @@ namespace povbench::povnav {
 
 // Stage 7: the visual-servo controller (paper section 3.3, after Chaumette
 // and Hutchinson). The error is e = [lambda - lambda_0, phi - 0].
-//   v     = v_max * clamp((lambda - lambda_stop) / (lambda_0 - lambda_stop))
-//                 * clamp(1 - |phi| / phi_stop)
+//   v     = v_cap * clamp((lambda - lambda_stop) / (lambda_0 - lambda_stop))
+//                 * clamp(1 - |phi| / phi_stop)     (the last: phi_stop > 0)
+//   v_cap = min(v_max, goal_speed_gain * goal distance)  (gain > 0)
 //   omega = clamp((k_p phi + k_d dphi/dt) / L, -omega_max, omega_max)
 // Full speed beyond lambda_0, a stop at lambda_stop, slower while the path
 // bends hard. L = |dphi/dyaw| is the feature's interaction (image
@@ -30,6 +31,9 @@ struct ServoGains {
   double v_max = 1.0;
   double omega_max = 1.5;
   double min_turn_radius = 0.0;  // m; tighter arcs turn in place.
+  // v is at most this times the distance to the goal (the authors' speed
+  // profile); 0: off. phi_stop 0 leaves v independent of phi.
+  double goal_speed_gain = 0.0;  // 1/s
 };
 
 class VisualServo {
@@ -37,7 +41,9 @@ class VisualServo {
   explicit VisualServo(const ServoGains& gains) : gains_(gains) {}
 
   // `phi_per_yaw` is L (> 0); 1 uses the gains as they are.
-  Action Step(double lambda, double phi, double dt, double phi_per_yaw = 1.0);
+  // `goal_distance` (m) caps v through goal_speed_gain.
+  Action Step(double lambda, double phi, double dt, double phi_per_yaw = 1.0,
+              double goal_distance = 0.0);
   void Reset() { has_previous_ = false; }
   double derivative() const { return derivative_; }
 

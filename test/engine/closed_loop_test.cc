@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planners/registry/registry.h"
 #include "test/test_support.h"
 #include "world/sim/pairs.h"
 #include "world/sim/shortest_path.h"
@@ -33,7 +34,24 @@ Scenario WallOfTrees() {
   return testing::ScenarioFromJson(j.dump());
 }
 
+// A planner variant by name ("povnav", "povnav+", "i-dwa", ...): its type
+// and the params its planner declares for it.
+EpisodeResult RunVariant(const Scenario& s, const Vector3d& start,
+                         const Vector2d& goal, const std::string& variant) {
+  const PlannerRegistry registry = PlannerRegistry::WithBuiltins();
+  for (const PlannerInfo& info : registry.planners()) {
+    for (const VariantSpec& v : info.DefaultVariants()) {
+      if (v.name == variant) {
+        return testing::RunTestEpisode(s, start, goal, info.type, v.params);
+      }
+    }
+  }
+  ADD_FAILURE() << "no variant " << variant;
+  return {};
+}
+
 class EightDirections : public ::testing::TestWithParam<std::string> {};
+class AroundAWall : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EightDirections, ReachesGoalsAllAround) {
   const Scenario arena = OpenArena();
@@ -41,20 +59,18 @@ TEST_P(EightDirections, ReachesGoalsAllAround) {
     const double a = k * std::numbers::pi / 4;  // 180 deg is straight behind.
     const Vector2d goal =
         Vector2d(15, 15) + 8.0 * Vector2d(std::cos(a), std::sin(a));
-    const EpisodeResult r =
-        testing::RunTestEpisode(arena, {15, 15, 0}, goal, GetParam());
+    const EpisodeResult r = RunVariant(arena, {15, 15, 0}, goal, GetParam());
     EXPECT_EQ(OutcomeName(r.outcome), std::string("success"))
         << GetParam() << " goal at " << k * 45 << " deg: " << r.reason;
     EXPECT_EQ(r.collisions, 0);
   }
 }
 
-TEST_P(EightDirections, GoesAroundAWallOfTrees) {
+TEST_P(AroundAWall, GoesAroundAWallOfTrees) {
   const Scenario s = WallOfTrees();
   // Facing the wall's middle, and off-centre towards one end.
   for (double y : {15.0, 16.2}) {
-    const EpisodeResult r =
-        testing::RunTestEpisode(s, {8, y, 0}, {22, y}, GetParam());
+    const EpisodeResult r = RunVariant(s, {8, y, 0}, {22, y}, GetParam());
     EXPECT_EQ(OutcomeName(r.outcome), std::string("success"))
         << GetParam() << " from y = " << y << ": " << r.reason;
     EXPECT_EQ(r.collisions, 0);
@@ -66,7 +82,15 @@ TEST_P(EightDirections, GoesAroundAWallOfTrees) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, EightDirections,
-                         ::testing::Values("povnav", "idwa", "dwa"));
+                         ::testing::Values("povnav", "povnav+", "i-dwa",
+                                           "i-dwa+", "dwa-full"));
+// The paper's POVNav is left out on purpose: facing the row's middle its
+// Pareto set lies in the gaps between the trees, too narrow for the
+// footprint, and the paper's rules have nothing to take it round an end
+// (it ends stuck; planners/povnav/README.md). povnav+'s additions do.
+INSTANTIATE_TEST_SUITE_P(Planners, AroundAWall,
+                         ::testing::Values("povnav+", "i-dwa", "i-dwa+",
+                                           "dwa-full"));
 
 }  // namespace
 }  // namespace povbench
