@@ -39,92 +39,115 @@ cv::Point2d MapPixel(const Scenario& s, const MapStyle& style,
           style.margin + (s.arena_size.y() - p.y()) * style.pixels_per_metre};
 }
 
-cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
-                  const Eigen::Vector2d& goal,
-                  const std::vector<MapTrack>& tracks, const MapStyle& style) {
+namespace {
+
+constexpr double kLegendFont = 0.45;
+constexpr int kLegendLine = 20;
+
+// Where each track's legend entry goes: x in the image, y relative to the
+// scale bar; `lines` is how many lines were added below the first.
+struct LegendLayout {
+  std::vector<cv::Point> at;
+  int lines = 0;
+};
+
+// The legend follows the 5 m scale bar and wraps onto extra lines below
+// when the arena is too narrow for it (a 20 m wide road, three planners).
+LegendLayout LayOutLegend(const std::vector<MapTrack>& tracks,
+                          const MapStyle& style, int w) {
   const double k = style.pixels_per_metre;
-  const int w =
-      static_cast<int>(std::ceil(s.arena_size.x() * k)) + 2 * style.margin;
-  const int arena_h =
-      static_cast<int>(std::ceil(s.arena_size.y() * k)) + 2 * style.margin;
-  // The legend follows the 5 m scale bar and wraps onto extra lines below
-  // when the arena is too narrow for it (a 20 m wide road, three planners).
-  constexpr double kFont = 0.45;
-  constexpr int kLine = 20;
   const int legend_x0 = style.margin + static_cast<int>(5 * k) + 50;
-  std::vector<cv::Point> legend_at;
+  LegendLayout legend;
   int lx = legend_x0, line = 0;
   for (const MapTrack& t : tracks) {
     int baseline = 0;
     const int width = 40 + cv::getTextSize(t.label, cv::FONT_HERSHEY_SIMPLEX,
-                                           kFont, 1, &baseline)
+                                           kLegendFont, 1, &baseline)
                                .width;
     if (lx > style.margin && lx + width > w) {
       lx = style.margin;
       ++line;
     }
-    legend_at.emplace_back(lx, line * kLine);
+    legend.at.emplace_back(lx, line * kLegendLine);
     lx += width;
   }
-  const int h = arena_h + line * kLine;
-  cv::Mat map(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto px = [&](const Eigen::Vector2d& p) { return MapPixel(s, style, p); };
-  auto poly = [&](const Polygon& polygon) {
-    std::vector<cv::Point> points;
-    for (const Eigen::Vector2d& p : polygon) {
-      const cv::Point2d q = px(p);
-      points.emplace_back(static_cast<int>(std::lround(q.x)),
-                          static_cast<int>(std::lround(q.y)));
-    }
-    return points;
-  };
+  legend.lines = line;
+  return legend;
+}
+
+std::vector<cv::Point> PolygonPixels(const Scenario& s, const MapStyle& style,
+                                     const Polygon& polygon) {
+  std::vector<cv::Point> points;
+  for (const Eigen::Vector2d& p : polygon) {
+    const cv::Point2d q = MapPixel(s, style, p);
+    points.emplace_back(static_cast<int>(std::lround(q.x)),
+                        static_cast<int>(std::lround(q.y)));
+  }
+  return points;
+}
+
+void DrawTerrain(cv::Mat& map, const Scenario& s, const MapStyle& style) {
+  const cv::Point2d top_left = MapPixel(s, style, {0, s.arena_size.y()});
+  const cv::Point2d bottom_right = MapPixel(s, style, {s.arena_size.x(), 0});
   // Ground and terrain, lightened so obstacles stand out.
-  cv::rectangle(map, px({0, s.arena_size.y()}), px({s.arena_size.x(), 0}),
-                ClassBgr(s.ground_class, 0.7), cv::FILLED);
+  cv::rectangle(map, top_left, bottom_right, ClassBgr(s.ground_class, 0.7),
+                cv::FILLED);
   for (const TerrainRegion& r : s.regions) {
-    cv::fillPoly(map, std::vector<std::vector<cv::Point>>{poly(r.polygon)},
-                 ClassBgr(r.class_id, 0.45), cv::LINE_AA);
+    cv::fillPoly(
+        map,
+        std::vector<std::vector<cv::Point>>{PolygonPixels(s, style, r.polygon)},
+        ClassBgr(r.class_id, 0.45), cv::LINE_AA);
   }
   if (s.walls) {
-    cv::rectangle(map, px({0, s.arena_size.y()}), px({s.arena_size.x(), 0}),
-                  ClassBgr(*FindClassId("wall")), 3);
+    cv::rectangle(map, top_left, bottom_right, ClassBgr(*FindClassId("wall")),
+                  3);
   }
+}
+
+void DrawObstacles(cv::Mat& map, const Scenario& s, const MapStyle& style) {
   for (const Obstacle& o : s.obstacles) {
     const cv::Scalar colour = ClassBgr(o.class_id);
     if (o.is_moving()) {
       std::vector<cv::Point> path;
       for (const Eigen::Vector2d& p : o.motion->waypoints) {
-        path.emplace_back(px(p));
+        path.emplace_back(MapPixel(s, style, p));
       }
       cv::polylines(map, path, o.motion->loop, colour, 1, cv::LINE_AA);
     }
     const Shape& shape = o.shape;
     if (shape.is_circle()) {
-      cv::circle(map, px(shape.center()),
-                 std::max(1, static_cast<int>(shape.radius() * k)), colour,
-                 cv::FILLED, cv::LINE_AA);
+      cv::circle(map, MapPixel(s, style, shape.center()),
+                 std::max(1, static_cast<int>(shape.radius() *
+                                              style.pixels_per_metre)),
+                 colour, cv::FILLED, cv::LINE_AA);
     } else {
       cv::fillPoly(map,
-                   std::vector<std::vector<cv::Point>>{poly(shape.outline())},
+                   std::vector<std::vector<cv::Point>>{
+                       PolygonPixels(s, style, shape.outline())},
                    colour, cv::LINE_AA);
     }
   }
-  // Tracks.
+}
+
+void DrawTracks(cv::Mat& map, const Scenario& s, const MapStyle& style,
+                const std::vector<MapTrack>& tracks) {
   for (const MapTrack& t : tracks) {
     std::vector<cv::Point> points;
     for (const Eigen::Vector3d& p : t.poses) {
-      points.emplace_back(px(p.head<2>()));
+      points.emplace_back(MapPixel(s, style, p.head<2>()));
     }
     if (points.size() >= 2) {
       cv::polylines(map, points, false, t.colour, 2, cv::LINE_AA);
     }
     if (!t.poses.empty() && style.show_footprint_at_end) {
       const Eigen::Vector3d& e = t.poses.back();
-      cv::polylines(map,
-                    poly(BoxCorners(e.head<2>(), s.robot.footprint, e.z())),
-                    true, t.colour, 1, cv::LINE_AA);
+      cv::polylines(
+          map,
+          PolygonPixels(s, style,
+                        BoxCorners(e.head<2>(), s.robot.footprint, e.z())),
+          true, t.colour, 1, cv::LINE_AA);
       if (t.failed) {
-        const cv::Point2d c = px(e.head<2>());
+        const cv::Point2d c = MapPixel(s, style, e.head<2>());
         const int r = 7;
         cv::line(map, c + cv::Point2d(-r, -r), c + cv::Point2d(r, r), t.colour,
                  2);
@@ -133,31 +156,66 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
       }
     }
   }
-  // Start and goal.
-  const cv::Point2d sp = px(start.head<2>());
+}
+
+void DrawStartAndGoal(cv::Mat& map, const Scenario& s, const MapStyle& style,
+                      const Eigen::Vector3d& start,
+                      const Eigen::Vector2d& goal) {
+  const cv::Point2d sp = MapPixel(s, style, start.head<2>());
   cv::circle(map, sp, 7, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
-  cv::line(map, sp,
-           px(start.head<2>() +
-              0.8 * Eigen::Vector2d(std::cos(start.z()), std::sin(start.z()))),
-           cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
-  cv::circle(map, px(goal),
-             std::max(3, static_cast<int>(s.episodes.goal_tolerance * k)),
+  cv::line(
+      map, sp,
+      MapPixel(s, style,
+               start.head<2>() + 0.8 * Eigen::Vector2d(std::cos(start.z()),
+                                                       std::sin(start.z()))),
+      cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
+  const cv::Point2d gp = MapPixel(s, style, goal);
+  cv::circle(map, gp,
+             std::max(3, static_cast<int>(s.episodes.goal_tolerance *
+                                          style.pixels_per_metre)),
              cv::Scalar(0, 0, 220), 2, cv::LINE_AA);
-  cv::circle(map, px(goal), 3, cv::Scalar(0, 0, 220), cv::FILLED, cv::LINE_AA);
-  // Scale bar (5 m) and legend.
+  cv::circle(map, gp, 3, cv::Scalar(0, 0, 220), cv::FILLED, cv::LINE_AA);
+}
+
+// The 5 m scale bar sits in the bottom margin of the arena; the legend's
+// first line continues it and further lines go below.
+void DrawScaleBarAndLegend(cv::Mat& map, const MapStyle& style, int arena_h,
+                           const std::vector<MapTrack>& tracks,
+                           const LegendLayout& legend) {
   const cv::Point bar0(style.margin, arena_h - style.margin / 2);
-  const cv::Point bar1(style.margin + static_cast<int>(5 * k),
-                       arena_h - style.margin / 2);
+  const cv::Point bar1(
+      style.margin + static_cast<int>(5 * style.pixels_per_metre),
+      arena_h - style.margin / 2);
   cv::line(map, bar0, bar1, cv::Scalar(0, 0, 0), 2);
   cv::putText(map, "5 m", bar1 + cv::Point(6, 5), cv::FONT_HERSHEY_SIMPLEX,
               0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   for (size_t i = 0; i < tracks.size(); ++i) {
-    const int x = legend_at[i].x;
-    const int y = bar0.y + legend_at[i].y;
+    const int x = legend.at[i].x;
+    const int y = bar0.y + legend.at[i].y;
     cv::line(map, {x, y}, {x + 20, y}, tracks[i].colour, 3);
     cv::putText(map, tracks[i].label, {x + 25, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
-                kFont, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+                kLegendFont, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
+}
+
+}  // namespace
+
+cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
+                  const Eigen::Vector2d& goal,
+                  const std::vector<MapTrack>& tracks, const MapStyle& style) {
+  const double k = style.pixels_per_metre;
+  const int w =
+      static_cast<int>(std::ceil(s.arena_size.x() * k)) + 2 * style.margin;
+  const int arena_h =
+      static_cast<int>(std::ceil(s.arena_size.y() * k)) + 2 * style.margin;
+  const LegendLayout legend = LayOutLegend(tracks, style, w);
+  const int h = arena_h + legend.lines * kLegendLine;
+  cv::Mat map(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  DrawTerrain(map, s, style);
+  DrawObstacles(map, s, style);
+  DrawTracks(map, s, style, tracks);
+  DrawStartAndGoal(map, s, style, start, goal);
+  DrawScaleBarAndLegend(map, style, arena_h, tracks, legend);
   return map;
 }
 

@@ -51,6 +51,36 @@ void FreeSpace::Compute(const std::vector<int>& psi, int height,
   if (top_row_ >= height) {
     return;  // No navigable pixel at all.
   }
+  CollectBottomRuns(psi, height);
+  const int rows = height - top_row_;
+  // Stored bottom-up: row v is entry height - 1 - v.
+  free_offset_.assign(rows + 1, 0);
+  reach_offset_.assign(rows + 1, 0);
+  const int u0 = std::clamp(static_cast<int>(std::floor(start_u)), 0, w - 1);
+  for (int v = height - 1; v >= top_row_; --v) {
+    const int entry = height - 1 - v;
+    if (v < height - 1) {
+      SplitRuns(leaving_[v + 1]);
+    }
+    const size_t free_begin = free_.size();
+    AppendFreeColumns(clearance.body[v], clearance.obstacle[v], w);
+    const size_t free_end = free_.size();
+    free_offset_[entry + 1] = free_end;
+    if (v == height - 1) {
+      ChooseStartColumn(u0, free_begin, free_end);
+      if (!blocked_) {
+        reach_.push_back({start_column_, start_column_});
+      }
+    } else {
+      GrowReach(reach_offset_[entry - 1], reach_offset_[entry], free_begin,
+                free_end);
+    }
+    reach_offset_[entry + 1] = reach_.size();
+  }
+}
+
+void FreeSpace::CollectBottomRuns(const std::vector<int>& psi, int height) {
+  const int w = static_cast<int>(psi.size());
   // Columns leave I^N, going up, at the row above their psi.
   leaving_.resize(height + 1);
   for (auto& list : leaving_) {
@@ -67,86 +97,73 @@ void FreeSpace::Compute(const std::vector<int>& psi, int height,
       }
     }
   }
-  const int rows = height - top_row_;
-  // Stored bottom-up: row v is entry height - 1 - v.
-  free_offset_.assign(rows + 1, 0);
-  reach_offset_.assign(rows + 1, 0);
-  const int u0 = std::clamp(static_cast<int>(std::floor(start_u)), 0, w - 1);
-  for (int v = height - 1; v >= top_row_; --v) {
-    const int entry = height - 1 - v;
-    if (v < height - 1) {
-      for (int u : leaving_[v + 1]) {
-        // Split the run that holds u.
-        auto it =
-            std::upper_bound(runs_.begin(), runs_.end(), u,
-                             [](int x, const Interval& i) { return x < i.lo; });
-        --it;
-        const Interval run = *it;
-        it = runs_.erase(it);
-        if (u + 1 <= run.hi) {
-          it = runs_.insert(it, {u + 1, run.hi});
-        }
-        if (run.lo <= u - 1) {
-          runs_.insert(it, {run.lo, u - 1});
-        }
-      }
+}
+
+void FreeSpace::SplitRuns(const std::vector<int>& leaving) {
+  for (int u : leaving) {
+    // Split the run that holds u.
+    auto it =
+        std::upper_bound(runs_.begin(), runs_.end(), u,
+                         [](int x, const Interval& i) { return x < i.lo; });
+    --it;
+    const Interval run = *it;
+    it = runs_.erase(it);
+    if (u + 1 <= run.hi) {
+      it = runs_.insert(it, {u + 1, run.hi});
     }
-    const int body = clearance.body[v];
-    const int keep = clearance.obstacle[v];
-    const size_t free_begin = free_.size();
-    for (const Interval& run : runs_) {
-      const int lo = run.lo + (run.lo == 0 ? body : keep);
-      const int hi = run.hi - (run.hi == w - 1 ? body : keep);
-      if (lo <= hi) {
-        free_.push_back({lo, hi});
-      }
+    if (run.lo <= u - 1) {
+      runs_.insert(it, {run.lo, u - 1});
     }
-    const size_t free_end = free_.size();
-    free_offset_[entry + 1] = free_end;
-    if (v == height - 1) {
-      // The start: p^s's column, or the nearest free column of its run.
-      for (const Interval& run : runs_) {
-        if (run.lo > u0 || u0 > run.hi) {
-          continue;
-        }
-        for (size_t k = free_begin; k < free_end; ++k) {
-          const Interval& f = free_[k];
-          if (f.lo >= run.lo && f.hi <= run.hi &&
-              (blocked_ || std::abs(std::clamp(u0, f.lo, f.hi) - u0) <
-                               std::abs(start_column_ - u0))) {
-            start_column_ = std::clamp(u0, f.lo, f.hi);
-            blocked_ = false;
-          }
-        }
-      }
-      if (!blocked_) {
-        reach_.push_back({start_column_, start_column_});
-      }
-      reach_offset_[entry + 1] = reach_.size();
+  }
+}
+
+void FreeSpace::AppendFreeColumns(int body, int keep, int w) {
+  for (const Interval& run : runs_) {
+    const int lo = run.lo + (run.lo == 0 ? body : keep);
+    const int hi = run.hi - (run.hi == w - 1 ? body : keep);
+    if (lo <= hi) {
+      free_.push_back({lo, hi});
+    }
+  }
+}
+
+void FreeSpace::ChooseStartColumn(int u0, size_t free_begin, size_t free_end) {
+  // p^s's column, or the nearest free column of its run.
+  for (const Interval& run : runs_) {
+    if (run.lo > u0 || u0 > run.hi) {
       continue;
     }
-    // Dilate the row below by max_shift, intersect with this row's free
-    // columns, merging touching pieces.
-    const size_t below_begin = reach_offset_[entry - 1];
-    const size_t below_end = reach_offset_[entry];
-    size_t j = free_begin;
-    for (size_t b = below_begin; b < below_end; ++b) {
-      const Interval grown{reach_[b].lo - max_shift_,
-                           reach_[b].hi + max_shift_};
-      while (j < free_end && free_[j].hi < grown.lo) {
-        ++j;
-      }
-      for (size_t k = j; k < free_end && free_[k].lo <= grown.hi; ++k) {
-        const Interval cut{std::max(grown.lo, free_[k].lo),
-                           std::min(grown.hi, free_[k].hi)};
-        if (reach_.size() > below_end && reach_.back().hi >= cut.lo - 1) {
-          reach_.back().hi = std::max(reach_.back().hi, cut.hi);
-        } else {
-          reach_.push_back(cut);
-        }
+    for (size_t k = free_begin; k < free_end; ++k) {
+      const Interval& f = free_[k];
+      if (f.lo >= run.lo && f.hi <= run.hi &&
+          (blocked_ || std::abs(std::clamp(u0, f.lo, f.hi) - u0) <
+                           std::abs(start_column_ - u0))) {
+        start_column_ = std::clamp(u0, f.lo, f.hi);
+        blocked_ = false;
       }
     }
-    reach_offset_[entry + 1] = reach_.size();
+  }
+}
+
+void FreeSpace::GrowReach(size_t below_begin, size_t below_end,
+                          size_t free_begin, size_t free_end) {
+  // Dilate the row below by max_shift, intersect with this row's free
+  // columns, merging touching pieces.
+  size_t j = free_begin;
+  for (size_t b = below_begin; b < below_end; ++b) {
+    const Interval grown{reach_[b].lo - max_shift_, reach_[b].hi + max_shift_};
+    while (j < free_end && free_[j].hi < grown.lo) {
+      ++j;
+    }
+    for (size_t k = j; k < free_end && free_[k].lo <= grown.hi; ++k) {
+      const Interval cut{std::max(grown.lo, free_[k].lo),
+                         std::min(grown.hi, free_[k].hi)};
+      if (reach_.size() > below_end && reach_.back().hi >= cut.lo - 1) {
+        reach_.back().hi = std::max(reach_.back().hi, cut.hi);
+      } else {
+        reach_.push_back(cut);
+      }
+    }
   }
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "world/sensors/camera_model.h"
@@ -65,6 +66,24 @@ class FreeSpace {
   bool Reachable(int v, int u) const;
 
  private:
+  // The steps of Compute, each on the row being swept (bottom row up).
+  // Fills leaving_ and runs_ with the bottom row's runs of I^N (every
+  // column with psi < height).
+  void CollectBottomRuns(const std::vector<int>& psi, int height);
+  // Removes the `leaving` columns from runs_, splitting the runs that hold
+  // them: moves runs_ from row v + 1 to row v.
+  void SplitRuns(const std::vector<int>& leaving);
+  // Appends runs_ shrunk by `body` at the image border and by `keep` at
+  // non-navigable pixels to free_, skipping those left empty.
+  void AppendFreeColumns(int body, int keep, int w);
+  // Sets start_column_ and blocked_ from the bottom row's free columns
+  // free_[free_begin, free_end).
+  void ChooseStartColumn(int u0, size_t free_begin, size_t free_end);
+  // Appends to reach_ the row below's reach_[below_begin, below_end),
+  // dilated by max_shift_, intersected with free_[free_begin, free_end).
+  void GrowReach(size_t below_begin, size_t below_end, size_t free_begin,
+                 size_t free_end);
+
   int height_ = 0;
   int top_row_ = 0;
   int max_shift_ = 1;
