@@ -1,5 +1,6 @@
 #include "common/fixed_text.h"
 
+#include <cstring>
 #include <sstream>
 
 namespace povbench {
@@ -10,6 +11,19 @@ std::string Fixed(double x, int digits) {
   out.precision(digits);
   out << x;
   return out.str();
+}
+
+std::string_view Trim(std::string_view s) {
+  const auto space = [](char c) {
+    return std::strchr(" \t\r\n", c) != nullptr;
+  };
+  while (!s.empty() && space(s.front())) {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && space(s.back())) {
+    s.remove_suffix(1);
+  }
+  return s;
 }
 
 }  // namespace povbench

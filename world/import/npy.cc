@@ -5,23 +5,13 @@
 #include <cstring>
 #include <limits>
 
+#include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "common/read_file.h"
 
 namespace povbench {
 
 namespace {
-
-std::string_view Trim(std::string_view s) {
-  const auto space = [](char c) {
-    return std::strchr(" \t\r\n", c) != nullptr;
-  };
-  while (!s.empty() && space(s.front()))
-    s.remove_prefix(1);
-  while (!s.empty() && space(s.back()))
-    s.remove_suffix(1);
-  return s;
-}
 
 // The header of a .npy file is a Python dict literal such as
 // {'descr': '<i8', 'fortran_order': False, 'shape': (43, 2), }.

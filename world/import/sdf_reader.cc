@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "world/geometry/geometry.h"
 
@@ -36,17 +37,6 @@ std::string FormatNumber(double x) {
   std::ostringstream out;
   out << std::setprecision(15) << Round6(x);
   return out.str();
-}
-
-std::string_view Trim(std::string_view s) {
-  const auto space = [](char c) {
-    return std::strchr(" \t\r\n", c) != nullptr;
-  };
-  while (!s.empty() && space(s.front()))
-    s.remove_prefix(1);
-  while (!s.empty() && space(s.back()))
-    s.remove_suffix(1);
-  return s;
 }
 
 SdfReader::SdfReader(const std::string& text, const std::string& file)

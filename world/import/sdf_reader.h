@@ -9,12 +9,13 @@
 #include <Eigen/Geometry>
 #include <pugixml.hpp>
 
+#include "common/fixed_text.h"
+
 namespace povbench {
 
 // The SDF side of the Gazebo importer (gazebo_import.cc only): walks the
 // models of a world and collects its static cylinders and boxes.
 
-std::string_view Trim(std::string_view s);
 // Values in the written scenario are rounded to micrometres (and
 // micro-radians), so that the translation does not leave ...0000001 tails.
 double Round6(double x);
