@@ -1,6 +1,7 @@
 #include "report/metrics.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace povbench {
 

@@ -175,11 +175,6 @@ bool HasTerrain(const Report& report) {
   return false;
 }
 
-// A column of the long table: a metric (nullptr for the compute column).
-struct MetricColumn {
-  const MetricDef* metric;
-};
-
 bool Shown(const MetricDef& m, const Report& report) {
   switch (m.column) {
     case Column::kCore:
@@ -196,19 +191,19 @@ bool Shown(const MetricDef& m, const Report& report) {
   return false;
 }
 
-// The columns after n and success: the core metrics, the compute column,
-// then the optional metrics this report has.
-std::vector<MetricColumn> Columns(const Report& report) {
-  std::vector<MetricColumn> columns;
+// The columns after n and success: the core metrics, the compute column
+// (nullptr), then the optional metrics this report has.
+std::vector<const MetricDef*> Columns(const Report& report) {
+  std::vector<const MetricDef*> columns;
   for (const MetricDef& m : EpisodeMetrics()) {
     if (m.column == Column::kCore) {
-      columns.push_back({&m});
+      columns.push_back(&m);
     }
   }
-  columns.push_back({nullptr});
+  columns.push_back(nullptr);
   for (const MetricDef& m : EpisodeMetrics()) {
     if (m.column != Column::kCore && Shown(m, report)) {
-      columns.push_back({&m});
+      columns.push_back(&m);
     }
   }
   return columns;
@@ -240,11 +235,11 @@ Cell MetricCell(const MetricDef& m, const SummaryRow& s) {
 }
 
 std::string LongTable(const Report& report, TableFormat format) {
-  const std::vector<MetricColumn> columns = Columns(report);
+  const std::vector<const MetricDef*> columns = Columns(report);
   std::vector<std::string> header = {"Scenario", "Planner", "n",
                                      "Success [95% CI]"};
-  for (const MetricColumn& c : columns) {
-    header.emplace_back(c.metric ? c.metric->header : "Compute p50/p95 ms");
+  for (const MetricDef* m : columns) {
+    header.emplace_back(m ? m->header : "Compute p50/p95 ms");
   }
   std::vector<bool> numeric(header.size(), true);
   numeric[0] = numeric[1] = false;
@@ -268,7 +263,7 @@ std::string LongTable(const Report& report, TableFormat format) {
     values[3].push_back(s.success_rate);
     valid[3].push_back(true);
     for (size_t k = 0; k < columns.size(); ++k) {
-      const MetricDef* m = columns[k].metric;
+      const MetricDef* m = columns[k];
       row.push_back(m ? MetricCell(*m, s)
                       : Cell{Fixed(s.compute_p50_ms, 3) + " / " +
                              Fixed(s.compute_p95_ms, 3)});
@@ -281,7 +276,7 @@ std::string LongTable(const Report& report, TableFormat format) {
   for (size_t g = 0; g + 1 < starts.size(); ++g) {
     MarkBest(&rows, values[3], starts[g], starts[g + 1], 3, true, valid[3]);
     for (size_t k = 0; k < columns.size(); ++k) {
-      const MetricDef* m = columns[k].metric;
+      const MetricDef* m = columns[k];
       if (m == nullptr || m->better != Better::kNone) {
         MarkBest(&rows, values[4 + k], starts[g], starts[g + 1], 4 + k,
                  m != nullptr && m->better == Better::kHigher, valid[4 + k]);
