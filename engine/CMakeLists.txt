@@ -6,6 +6,7 @@ add_library(povbench_engine
   episode.cc
   episode_meter.cc
   journal.cc
+  machine_speed.cc
   prepared_scenario.cc
   provenance.cc
   runner.cc

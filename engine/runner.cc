@@ -10,6 +10,7 @@
 #include "common/input_error.h"
 #include "engine/episode.h"
 #include "engine/journal.h"
+#include "engine/machine_speed.h"
 #include "engine/prepared_scenario.h"
 #include "engine/provenance.h"
 #include "engine/scenario_geometry.h"
@@ -136,8 +137,9 @@ class Collector {
                                          context_.value("run_fingerprint", ""));
   }
 
-  void Add(EpisodeResult episode) {
+  void Add(EpisodeResult episode, double workload_ms) {
     std::lock_guard<std::mutex> lock(mutex_);
+    workload_ms_.push_back(workload_ms);
     journal_->Append(episode);
     successes_ += episode.success();
     result_->simulated_s += episode.time_s;
@@ -159,6 +161,7 @@ class Collector {
     if (journal_ && !result_->interrupted) {
       journal_->Remove();
     }
+    context_["machine_speed_ms"] = MachineSpeedMs();
     result_->report.context = context_;
     result_->report.episodes = std::move(finished_);
     Summarize(&result_->report);
@@ -175,6 +178,7 @@ class Collector {
 
   void Write() {
     Report r;
+    context_["machine_speed_ms"] = MachineSpeedMs();
     r.context = context_;
     r.episodes = finished_;
     Summarize(&r);
@@ -182,8 +186,21 @@ class Collector {
     last_write_ = Clock::now();
   }
 
+  // The median of the fixed workload's times before each episode run now
+  // (engine/machine_speed.h); a run that resumed everything times it once.
+  double MachineSpeedMs() {
+    if (workload_ms_.empty()) {
+      workload_ms_.push_back(TimeFixedWorkloadMs(12));
+    }
+    std::vector<double> sorted = workload_ms_;
+    const auto mid = sorted.begin() + sorted.size() / 2;
+    std::nth_element(sorted.begin(), mid, sorted.end());
+    return *mid;
+  }
+
   const RunOptions& options_;
   nlohmann::json context_;
+  std::vector<double> workload_ms_;
   std::vector<EpisodeResult> finished_;
   RunResult* result_;
   std::unique_ptr<Journal> journal_;
@@ -227,10 +244,11 @@ RunResult RunSuite(const Suite& suite, const RunOptions& options,
   ParallelFor(
       tasks.size(), jobs,
       [&](size_t i) {
+        const double workload_ms = TimeFixedWorkloadMs(1);
         EpisodeResult episode =
             RunTask(suite, scenarios[tasks[i].scenario], tasks[i], cancel);
         if (!cancel.load()) {  // Cut short: not a result.
-          collector.Add(std::move(episode));
+          collector.Add(std::move(episode), workload_ms);
         }
       },
       [&] { return cancel.load(); });

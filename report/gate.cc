@@ -18,7 +18,8 @@ GateRules ReadGateRules(const std::string& file) {
   const JsonNode root(doc, file, "");
   root.ExpectOnlyKeys({"success_drop", "mcnemar_alpha", "spl_drop",
                        "collisions_increase", "compute_p95_ratio",
-                       "compute_floor_ms", "compute_clock", "metrics"});
+                       "compute_floor_ms", "compute_clock",
+                       "compute_machine_scale", "metrics"});
   GateRules r;
   r.success_drop = root.NumberOr("success_drop", r.success_drop);
   r.mcnemar_alpha = root.NumberOr("mcnemar_alpha", r.mcnemar_alpha);
@@ -27,6 +28,9 @@ GateRules ReadGateRules(const std::string& file) {
       root.IntOr("collisions_increase", r.collisions_increase);
   r.compute_p95_ratio = root.NumberOr("compute_p95_ratio", r.compute_p95_ratio);
   r.compute_floor_ms = root.NumberOr("compute_floor_ms", r.compute_floor_ms);
+  if (root.Has("compute_machine_scale")) {
+    r.compute_machine_scale = root.At("compute_machine_scale").Bool();
+  }
   if (root.Has("compute_clock")) {
     const JsonNode clock = root.At("compute_clock");
     r.compute_clock = clock.String();
@@ -101,11 +105,18 @@ std::pair<int, int> PairedChange(const Report& baseline, const Report& current,
 
 namespace {
 
+// context.machine_speed_ms, or 0 for a report made before it was measured.
+double MachineSpeedMs(const Report& report) {
+  const auto it = report.context.find("machine_speed_ms");
+  return it != report.context.end() && it->is_number() ? it->get<double>()
+                                                       : 0.0;
+}
+
 // The checks of one (scenario, planner) row present in both reports, in
 // the order they print: success rate, paired drop, metrics, compute.
 std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
                                 const SummaryRow& was, const SummaryRow& now,
-                                const GateRules& rules) {
+                                const GateRules& rules, double machine_scale) {
   std::vector<GateCheck> checks;
   auto check = [&](const std::string& rule, std::string b, std::string c,
                    std::string limit, bool ok) {
@@ -149,8 +160,8 @@ std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
                      now.compute_cpu_p95_ms > 0.0;
     const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
     const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
-    const double ceiling =
-        rules.compute_p95_ratio * std::max(before, rules.compute_floor_ms);
+    const double ceiling = machine_scale * rules.compute_p95_ratio *
+                           std::max(before, rules.compute_floor_ms);
     check(cpu ? "compute p95 ms (cpu)" : "compute p95 ms", Fixed(before, 3),
           Fixed(after, 3), "<= " + Fixed(ceiling, 3), after <= ceiling);
   }
@@ -166,13 +177,20 @@ GateResult Gate(const Report& baseline, const Report& current,
     base[{r.scenario, r.planner}] = &r;
   }
   GateResult result;
+  result.baseline_speed_ms = MachineSpeedMs(baseline);
+  result.current_speed_ms = MachineSpeedMs(current);
+  if (rules.compute_machine_scale && result.baseline_speed_ms > 0.0 &&
+      result.current_speed_ms > 0.0) {
+    result.machine_scale = result.current_speed_ms / result.baseline_speed_ms;
+  }
   for (const SummaryRow& now : current.summary) {
     const auto it = base.find({now.scenario, now.planner});
     if (it == base.end()) {
       continue;
     }
     ++result.compared_rows;
-    for (GateCheck& c : CheckRow(baseline, current, *it->second, now, rules)) {
+    for (GateCheck& c : CheckRow(baseline, current, *it->second, now, rules,
+                                     result.machine_scale)) {
       result.passed = result.passed && c.passed;
       result.checks.push_back(std::move(c));
     }
@@ -186,12 +204,21 @@ GateResult Gate(const Report& baseline, const Report& current,
 }
 
 std::string FormatGate(const GateResult& result) {
+  std::ostringstream speed;
+  if (result.baseline_speed_ms > 0.0 && result.current_speed_ms > 0.0) {
+    speed << "machine speed (fixed workload, ms): baseline "
+          << Fixed(result.baseline_speed_ms, 3) << ", now "
+          << Fixed(result.current_speed_ms, 3)
+          << "; compute limits scaled by " << Fixed(result.machine_scale, 3)
+          << "\n\n";
+  }
   std::vector<GateCheck> checks = result.checks;
   std::stable_sort(checks.begin(), checks.end(),
                    [](const GateCheck& a, const GateCheck& b) {
                      return !a.passed && b.passed;
                    });
   std::ostringstream out;
+  out << speed.str();
   out << "| Result | Scenario | Planner | Rule | Baseline | Now | Limit |\n"
       << "| --- | --- | --- | --- | ---: | ---: | --- |\n";
   int failed = 0;

@@ -22,6 +22,10 @@ struct GateRules {
   // "cpu": the planner call's thread CPU time, which a busy machine does not
   // inflate (the default, for CI runners); "wall": the steady clock.
   std::string compute_clock = "cpu";
+  // Scale the compute limits by the ratio of the two reports'
+  // context.machine_speed_ms (one fixed workload timed on the machine that
+  // made each report), so that a slower CI runner is not a regression.
+  bool compute_machine_scale = true;
   // Any other summarised metric (report/metrics.h) by its summary key: how
   // much it may worsen, in its own unit, in the direction the metric table
   // calls worse (`"metrics": {"near_miss_s": 0.5}` in a rules file).
@@ -45,6 +49,11 @@ struct GateResult {
   std::vector<GateCheck> checks;
   bool passed = true;
   int compared_rows = 0;
+  // The factor the compute limits were multiplied by (1 when either report
+  // has no machine speed or the rule is off), and the two speeds in ms.
+  double machine_scale = 1.0;
+  double baseline_speed_ms = 0.0;
+  double current_speed_ms = 0.0;
 };
 
 // Compares the rows both reports have; throws InputError (naming

@@ -113,6 +113,32 @@ TEST(Gate, ComputeIsGatedOnCpuTimeUnlessWallIsAskedFor) {
   }
 }
 
+TEST(Gate, ComputeLimitsScaleWithTheMachinesSpeed) {
+  // The baseline's machine ran the fixed workload in 1 ms, the candidate's
+  // in 2 ms: planner calls twice as long are the same code, not a
+  // regression; three times as long is 1.5 x slower code and fails.
+  Report base = Baseline(1.0, 1.0);
+  base.context["machine_speed_ms"] = 1.0;
+  Report slower_machine = Baseline(2.0, 2.0);
+  slower_machine.context["machine_speed_ms"] = 2.0;
+  const GateResult g = Gate(base, slower_machine, GateRules{}, "r.json");
+  EXPECT_TRUE(g.passed);
+  EXPECT_DOUBLE_EQ(g.machine_scale, 2.0);
+  EXPECT_THAT(FormatGate(g), HasSubstr("compute limits scaled by 2.000"));
+  Report slower_code = Baseline(3.2, 3.2);
+  slower_code.context["machine_speed_ms"] = 2.0;
+  EXPECT_FALSE(Gate(base, slower_code, GateRules{}, "r.json").passed);
+  // Switched off, or with a report that has no machine speed, the limits
+  // are not scaled.
+  GateRules unscaled;
+  unscaled.compute_machine_scale = false;
+  EXPECT_FALSE(Gate(base, slower_machine, unscaled, "r.json").passed);
+  const GateResult old = Gate(Baseline(1.0, 1.0), slower_machine, GateRules{},
+                              "r.json");
+  EXPECT_FALSE(old.passed);
+  EXPECT_DOUBLE_EQ(old.machine_scale, 1.0);
+}
+
 TEST(Gate, PairedDropByMcNemarAndRulesOff) {
   // Ten pairs lost in one scenario of 20 pairs: significant, p = 0.002.
   Report base;
