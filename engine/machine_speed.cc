@@ -53,7 +53,9 @@ double TimeFixedWorkloadMs(int runs) {
   // the other at the same offset modulo 4 KiB stalls the loads
   // (4K aliasing), which made the figure vary by 50 % between runs.
   std::vector<float> buffer(2 * kPixels + 4096, 0.0f);
-  float* a = buffer.data() + (1024 - reinterpret_cast<uintptr_t>(buffer.data()) % 4096 / 4) % 1024;
+  float* a =
+      buffer.data() +
+      (1024 - reinterpret_cast<uintptr_t>(buffer.data()) % 4096 / 4) % 1024;
   float* b = a + kPixels + 256;
   for (int i = 0; i < kPixels; ++i) {
     a[i] = static_cast<float>(i % 251);

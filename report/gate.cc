@@ -190,7 +190,7 @@ GateResult Gate(const Report& baseline, const Report& current,
     }
     ++result.compared_rows;
     for (GateCheck& c : CheckRow(baseline, current, *it->second, now, rules,
-                                     result.machine_scale)) {
+                                 result.machine_scale)) {
       result.passed = result.passed && c.passed;
       result.checks.push_back(std::move(c));
     }
@@ -208,9 +208,8 @@ std::string FormatGate(const GateResult& result) {
   if (result.baseline_speed_ms > 0.0 && result.current_speed_ms > 0.0) {
     speed << "machine speed (fixed workload, ms): baseline "
           << Fixed(result.baseline_speed_ms, 3) << ", now "
-          << Fixed(result.current_speed_ms, 3)
-          << "; compute limits scaled by " << Fixed(result.machine_scale, 3)
-          << "\n\n";
+          << Fixed(result.current_speed_ms, 3) << "; compute limits scaled by "
+          << Fixed(result.machine_scale, 3) << "\n\n";
   }
   std::vector<GateCheck> checks = result.checks;
   std::stable_sort(checks.begin(), checks.end(),

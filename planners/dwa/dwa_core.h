@@ -28,7 +28,7 @@ struct DwaConfig {
   int omega_samples = 21;
   double sim_time = 2.0;  // s, arc roll-out horizon
   double sim_dt = 0.1;    // s, roll-out time step
-  // Each planner tunes its own weights on the held-out tuning pairs (see
+  // Each planner chooses its own weights (on the tuning maps for i-DWA; see
   // planners/dwa/README.md); these are the full-knowledge DWA's.
   double heading_weight = 0.35;   // alpha
   double clearance_weight = 0.3;  // beta

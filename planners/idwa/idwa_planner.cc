@@ -22,8 +22,14 @@ const ConfigTable<IdwaConfig>& IdwaConfig::Table() {
 
 std::vector<VariantSpec> IdwaPlanner::DefaultVariants() {
   // i-dwa: the paper's baseline. i-dwa+: with povbench's memory of the
-  // obstacle points that left the view.
-  return {{"i-dwa"}, {"i-dwa+", {{"memory", 10.0}}}};
+  // obstacle points that left the view, and the weights its own tuning grid
+  // chose on the tuning maps (scenarios/suites/tuning.json).
+  return {{"i-dwa"},
+          {"i-dwa+",
+           {{"memory", 10.0},
+            {"heading_weight", 0.35},
+            {"clearance_weight", 0.3},
+            {"sim_time", 2.0}}}};
 }
 
 IdwaPlanner::IdwaPlanner(const Config& config, const PlannerContext& context)

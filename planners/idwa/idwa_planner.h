@@ -15,8 +15,10 @@ namespace povbench {
 // depth range and at the edges of the view, speed pays more and clearance
 // less than for the full-knowledge DWA.
 struct IdwaConfig {
-  dwa::DwaConfig dwa{
-      .heading_weight = 0.2, .clearance_weight = 0.1, .velocity_weight = 1.0};
+  dwa::DwaConfig dwa{.sim_time = 1.5,
+                     .heading_weight = 0.2,
+                     .clearance_weight = 0.1,
+                     .velocity_weight = 1.0};
   MaskFilterConfig mask;
   // s obstacle points that left the view are remembered.
   double memory = 0.0;  // s; an addition (i-dwa+), off in the paper's

@@ -20,13 +20,13 @@ enum class PovNavVariant { kFull, kNoPareto, kPog, kHogDirect };
 struct PovNavConfig {
   PovNavVariant variant = PovNavVariant::kFull;
   double w1 = 1.0;
-  double w2 = 2.0;
+  double w2 = 1.0;
   double footprint_margin = 0.30;  // m
   MaskFilterConfig mask;
   int max_shift = 3;
   double lookahead = 1.5;    // m
   double lambda0 = 2.5;      // m
-  double lambda_stop = 1.0;  // m
+  double lambda_stop = 0.6;  // m
   double k_p = 0.8;          // 1/s
   double k_d = 0.2;
   double tau = 0.2;  // s

@@ -61,7 +61,9 @@ TraceColor Rgb(uint8_t r, uint8_t g, uint8_t b) {
 
 std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
   // povnav: the paper's planner. povnav+: povbench's improved POVNav, every
-  // addition on (planners/povnav/README.md says what each does).
+  // addition on (planners/povnav/README.md says what each does), and the
+  // stop distance it was built with (its tuning grid, like povnav's, chose
+  // w2 = 1 and k_p = 0.8 on the tuning maps; lambda_stop was not in it).
   return {{"povnav"},
           {"povnav+",
            {{"w_persist", 0.5},
@@ -75,7 +77,8 @@ std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
             {"safety_memory", 10.0},
             {"final_approach", 2.5},
             {"max_speed", 10.0},
-            {"goal_speed_gain", 0.0}}}};
+            {"goal_speed_gain", 0.0},
+            {"lambda_stop", 1.0}}}};
 }
 
 PovNavPlanner::PovNavPlanner(const Config& config,

@@ -133,8 +133,8 @@ TEST(Gate, ComputeLimitsScaleWithTheMachinesSpeed) {
   GateRules unscaled;
   unscaled.compute_machine_scale = false;
   EXPECT_FALSE(Gate(base, slower_machine, unscaled, "r.json").passed);
-  const GateResult old = Gate(Baseline(1.0, 1.0), slower_machine, GateRules{},
-                              "r.json");
+  const GateResult old =
+      Gate(Baseline(1.0, 1.0), slower_machine, GateRules{}, "r.json");
   EXPECT_FALSE(old.passed);
   EXPECT_DOUBLE_EQ(old.machine_scale, 1.0);
 }

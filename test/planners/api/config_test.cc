@@ -35,7 +35,10 @@ TEST(Config, RegistryDefaultsAreTheConfigsMembers) {
   ExpectSpecsMatchDefaults<IdwaConfig>("idwa");
   ExpectSpecsMatchDefaults<DwaFullConfig>("dwa");
   // A few by hand, so that a default moved into the wrong member shows.
-  EXPECT_EQ(PovNavConfig{}.w2, 2.0);
+  EXPECT_EQ(PovNavConfig{}.w2, 1.0);
+  EXPECT_EQ(PovNavConfig{}.lambda_stop, 0.6);
+  EXPECT_EQ(IdwaConfig{}.dwa.sim_time, 1.5);
+  EXPECT_EQ(DwaFullConfig{}.dwa.sim_time, 2.0);
   EXPECT_EQ(IdwaConfig{}.dwa.heading_weight, 0.2);
   EXPECT_EQ(IdwaConfig{}.dwa.clearance_weight, 0.1);
   EXPECT_EQ(DwaFullConfig{}.dwa.heading_weight, 0.35);
