@@ -27,7 +27,8 @@ const std::map<std::string, Command>& Commands() {
       {"run",
        {RunRunCommand,
         "run FILE... [--out R.json] [--jobs N] [--planners a,b] [--pairs N]\n"
-        "      [--seed S] [--segmentation SPEC] [--shard i/N] [--resume]\n"
+        "      [--repeats K] [--seed S] [--perturbation-seed P]\n"
+        "      [--segmentation SPEC] [--shard i/N] [--resume]\n"
         "      [--plugin lib.so] [--trajectories] [--quiet]\n"
         "      run suites or scenarios (scenarios alone run every planner)"}},
       {"gate",

@@ -25,17 +25,18 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: povbench render map R.json --episode SCENARIO:PAIR [--planners "
-    "a,b] --out FILE.png\n"
+    "a,b] [--repeat R] --out FILE.png\n"
     "       povbench render tick R.json --episode SCENARIO:PAIR:PLANNER --tick "
-    "T --out FILE.png\n"
+    "T [--repeat R] --out FILE.png\n"
     "       povbench render video R.json --episode SCENARIO:PAIR [--planners "
-    "a,b] --out FILE.mp4\n"
+    "a,b] [--repeat R] --out FILE.mp4\n"
     "       povbench render scenario SCENARIO.json [--pair K] --out FILE.png";
 
 struct EpisodeRef {
   std::string scenario;
   int pair = 0;
   std::string planner;  // Empty: every planner.
+  int repeat = 0;       // The trial of the pair (--repeat).
 };
 
 EpisodeRef ParseEpisode(const CliArgs& args, bool need_planner) {
@@ -68,6 +69,7 @@ EpisodeRef ParseEpisode(const CliArgs& args, bool need_planner) {
   if (parts.size() == 3) {
     ref.planner = parts[2];
   }
+  ref.repeat = args.IntOr("repeat", 0);
   return ref;
 }
 
@@ -112,6 +114,13 @@ class Renderer {
                        "scenario " + ref.scenario + " has no pair " +
                            std::to_string(ref.pair));
     }
+    const int repeats = prepared_.scenario.episodes.repeats;
+    if (ref.repeat < 0 || ref.repeat >= repeats) {
+      throw InputError(report_file_, "--repeat",
+                       "scenario " + ref.scenario + " runs repeats 0.." +
+                           std::to_string(repeats - 1) + ", not " +
+                           std::to_string(ref.repeat));
+    }
   }
 
   std::vector<const PlannerVariant*> Planners(const CliArgs& args) const {
@@ -141,7 +150,8 @@ class Renderer {
              int wanted) const {
     Replay replay;
     replay.planner = variant.name;
-    EpisodeSetup setup = MakeEpisodeSetup(suite_, prepared_, pair_, variant);
+    EpisodeSetup setup =
+        MakeEpisodeSetup(suite_, prepared_, pair_, ref_.repeat, variant);
     setup.record_trajectory = true;
     auto planner = variant.info->create(variant.values,
                                         MakePlannerContext(prepared_.scenario));
@@ -316,6 +326,7 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
                       {"scale"},
                       {"fps"},
                       {"pair"},
+                      {"repeat"},
                       {"plugin", true, true}});
   if (args.positional().size() != 2 || !args.Has("out")) {
     args.Fail("arguments", kUsage);

@@ -61,6 +61,17 @@ SuiteChanges ReadChanges(const CliArgs& args) {
     }
     changes.seed = static_cast<uint64_t>(seed);
   }
+  changes.repeats = args.IntOr("repeats", 0);
+  if (args.Has("repeats") && (changes.repeats < 1 || changes.repeats > 1000)) {
+    args.Fail("--repeats", "must be within [1, 1000]");
+  }
+  if (args.Has("perturbation-seed")) {
+    const int seed = args.IntOr("perturbation-seed", 0);
+    if (seed < 0) {
+      args.Fail("--perturbation-seed", "must be >= 0");
+    }
+    changes.perturbation_seed = static_cast<uint64_t>(seed);
+  }
   if (args.Has("segmentation")) {
     changes.segmentation =
         ParseSegmentationSpec(*args.Value("segmentation"), "--segmentation");
@@ -100,7 +111,9 @@ int Run(const std::string& command, const std::vector<std::string>& argv,
                       {"jobs"},
                       {"planners"},
                       {"pairs"},
+                      {"repeats"},
                       {"seed"},
+                      {"perturbation-seed"},
                       {"segmentation"},
                       {"shard"},
                       {"resume", false},

@@ -33,8 +33,17 @@ void ApplyChanges(const SuiteChanges& changes, Suite* suite) {
       s.document.erase("pairs");  // Explicit pairs would ignore the count.
     }
   }
+  if (changes.repeats > 0) {
+    suite->overrides["episodes"]["repeats"] = changes.repeats;
+    for (SuiteScenario& s : suite->scenarios) {
+      s.document["episodes"]["repeats"] = changes.repeats;
+    }
+  }
   if (changes.seed) {
     suite->seed = *changes.seed;
+  }
+  if (changes.perturbation_seed) {
+    suite->perturbation.seed = *changes.perturbation_seed;
   }
   if (changes.segmentation) {
     suite->segmentation = *changes.segmentation;

@@ -9,11 +9,14 @@
 namespace povbench {
 
 // The command line's changes to a suite, applied before it runs (so the
-// report's echo shows them): planner filter, pairs, seed, segmentation.
+// report's echo shows them): planner filter, pairs, repeats, seeds,
+// segmentation.
 struct SuiteChanges {
   std::vector<std::string> planners;  // Variant names to keep; empty: all.
   int pairs = 0;                      // 0: as the scenarios say.
+  int repeats = 0;                    // 0: as the scenarios say.
   std::optional<uint64_t> seed;
+  std::optional<uint64_t> perturbation_seed;
   std::optional<SegmentationSpec> segmentation;
   bool record_trajectories = false;
 };

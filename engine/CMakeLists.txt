@@ -7,6 +7,7 @@ add_library(povbench_engine
   episode_meter.cc
   journal.cc
   machine_speed.cc
+  perturbation.cc
   prepared_scenario.cc
   provenance.cc
   runner.cc

@@ -1,5 +1,6 @@
 #include "engine/episode.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -47,6 +48,7 @@ EpisodeResult UnstartedEpisode(const EpisodeSetup& setup) {
   EpisodeResult result;
   result.scenario = setup.scenario->name;
   result.pair = setup.pair.index;
+  result.repeat = setup.repeat;
   result.planner = setup.planner_name;
   result.optimal_length_m = setup.pair.optimal_length;
   return result;
@@ -64,8 +66,9 @@ class EpisodeRun {
         scenario_(*setup.scenario),
         planner_(planner),
         on_tick_(on_tick),
-        start_{setup.pair.start.x(), setup.pair.start.y(),
-               setup.pair.start.z()},
+        perturbation_(setup.perturbation, setup.perturbed, setup.seed),
+        start_(perturbation_.Start({setup.pair.start.x(), setup.pair.start.y(),
+                                    setup.pair.start.z()})),
         world_(scenario_, start_),
         rng_(setup.seed),
         odometry_(setup.odometry, start_, setup.pair.goal, &rng_),
@@ -155,6 +158,14 @@ class EpisodeRun {
       Finish(Outcome::kPlannerError, *why);
       return false;
     }
+    pending_ = perturbation_.Actuate(action_, obs_.robot);
+    // At most until the next command, which would replace this one.
+    delay_steps_ =
+        std::min(perturbation_.DelaySteps(1.0 / scenario_.robot.physics_rate),
+                 steps_per_tick_ - 1);
+    if (delay_steps_ == 0) {
+      applied_ = pending_;
+    }
     return true;
   }
 
@@ -184,7 +195,10 @@ class EpisodeRun {
 
   // A physics step under the action, then the end conditions.
   void PhysicsStep() {
-    world_.Step(action_.v, action_.omega);
+    world_.Step(applied_.v, applied_.omega);
+    if (delay_steps_ > 0 && --delay_steps_ == 0) {
+      applied_ = pending_;  // The delayed command holds from the next step.
+    }
     const Pose2 pose = world_.robot_pose();
     odometry_.Update(pose);
     meter_.OnStep(pose.xy(),
@@ -221,6 +235,7 @@ class EpisodeRun {
   const Scenario& scenario_;
   Planner& planner_;
   const TickCallback& on_tick_;
+  TrialPerturbation perturbation_;
   const Pose2 start_;
   World world_;
   Rng rng_;
@@ -238,7 +253,10 @@ class EpisodeRun {
   std::vector<Shape> reference_;
   PlannerTrace trace_;
   std::vector<double> wall_ms_, cpu_ms_;
-  Action action_;
+  Action action_;   // The planner's command.
+  Action pending_;  // ... with actuation noise, waiting out its latency.
+  Action applied_;  // What the wheels do now.
+  int delay_steps_ = 0;
   bool done_ = false;
   int tick_ = 0;
 };

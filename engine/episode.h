@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "engine/perturbation.h"
 #include "planners/api/planner.h"
 #include "report/episode_result.h"
 #include "world/scenario/scenario.h"
@@ -26,6 +27,11 @@ struct EpisodeSetup {
   SegmentationSpec segmentation;
   OdometrySpec odometry;
   uint64_t seed = 0;
+  // The trial of the pair (0 when the scenario runs one), and whether its
+  // start and commands are perturbed (only when it runs several).
+  int repeat = 0;
+  bool perturbed = false;
+  PerturbationSpec perturbation;
   bool record_trajectory = false;
   // Stops the episode early (its result is then discarded by the run).
   const std::atomic<bool>* cancel = nullptr;

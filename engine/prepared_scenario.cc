@@ -28,7 +28,8 @@ PlannerContext MakePlannerContext(const Scenario& scenario) {
 }
 
 EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,
-                              size_t pair, const PlannerVariant& variant) {
+                              size_t pair, int repeat,
+                              const PlannerVariant& variant) {
   EpisodeSetup setup;
   setup.scenario = &ps.scenario;
   setup.terrain = ps.terrain.get();
@@ -41,6 +42,17 @@ EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,
   setup.seed = DeriveSeed(
       suite.seed,
       {HashString(ps.scenario.name), static_cast<uint64_t>(setup.pair.index)});
+  // With repeats, each trial (the same for every planner) gets a stream of
+  // its own, keyed by the perturbation seed; with one, the stream is the
+  // pair's as it always was.
+  setup.repeat = repeat;
+  setup.perturbed = ps.scenario.episodes.repeats > 1;
+  setup.perturbation = suite.perturbation;
+  if (setup.perturbed) {
+    setup.seed =
+        DeriveSeed(setup.seed, {HashString("repeat"), suite.perturbation.seed,
+                                static_cast<uint64_t>(repeat)});
+  }
   setup.record_trajectory = suite.record_trajectories;
   return setup;
 }
@@ -62,6 +74,9 @@ Suite SuiteFromReport(const nlohmann::json& context, const std::string& file,
   }
   if (echo.Has("odometry")) {
     suite.odometry = ParseOdometry(echo.At("odometry"));
+  }
+  if (echo.Has("perturbation")) {  // Absent before repeats existed.
+    suite.perturbation = ParsePerturbation(echo.At("perturbation"));
   }
   for (const JsonNode& s : echo.At("scenarios").Elements()) {
     suite.scenarios.push_back({s.StringOr("path", ""), s.raw()["document"]});

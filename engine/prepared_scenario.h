@@ -24,9 +24,11 @@ struct PreparedScenario {
 PreparedScenario PrepareScenario(const SuiteScenario& scenario,
                                  uint64_t suite_seed);
 
-// The setup of one episode of a suite: everything its result depends on.
+// The setup of one episode of a suite (trial `repeat` of a pair):
+// everything its result depends on.
 EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,
-                              size_t pair, const PlannerVariant& variant);
+                              size_t pair, int repeat,
+                              const PlannerVariant& variant);
 
 // The context a variant's planner is made with.
 PlannerContext MakePlannerContext(const Scenario& scenario);

@@ -79,6 +79,7 @@ nlohmann::json SuiteEcho(const Suite& suite) {
           {"seed", suite.seed},
           {"segmentation", ToJson(suite.segmentation)},
           {"odometry", ToJson(suite.odometry)},
+          {"perturbation", ToJson(suite.perturbation)},
           {"overrides", suite.overrides},
           {"scenarios", scenarios},
           {"planners", planners}};

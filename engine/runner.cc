@@ -24,6 +24,7 @@ using Clock = std::chrono::steady_clock;
 struct Task {
   size_t scenario;
   size_t pair;
+  int repeat;
   size_t variant;
 };
 
@@ -69,8 +70,8 @@ std::vector<PreparedScenario> PrepareAll(const Suite& suite, int jobs) {
   return scenarios;
 }
 
-// The episodes of this shard in a fixed order (scenario, pair, variant),
-// less those found finished.
+// The episodes of this shard in a fixed order (scenario, pair, repeat,
+// variant), less those found finished.
 std::vector<Task> PlanTasks(const Suite& suite,
                             const std::vector<PreparedScenario>& scenarios,
                             const RunOptions& options,
@@ -79,18 +80,21 @@ std::vector<Task> PlanTasks(const Suite& suite,
   std::vector<Task> tasks;
   size_t index = 0;
   for (size_t s = 0; s < scenarios.size(); ++s) {
+    const int repeats = scenarios[s].scenario.episodes.repeats;
     for (size_t p = 0; p < scenarios[s].pairs.size(); ++p) {
-      for (size_t v = 0; v < suite.planners.size(); ++v, ++index) {
-        if (static_cast<int>(index % options.shards) != options.shard) {
-          continue;
-        }
-        ++result->planned;
-        if (done.count(EpisodeKey(scenarios[s].scenario.name,
-                                  scenarios[s].pairs[p].index,
-                                  suite.planners[v].name))) {
-          ++result->skipped;
-        } else {
-          tasks.push_back({s, p, v});
+      for (int r = 0; r < repeats; ++r) {
+        for (size_t v = 0; v < suite.planners.size(); ++v, ++index) {
+          if (static_cast<int>(index % options.shards) != options.shard) {
+            continue;
+          }
+          ++result->planned;
+          if (done.count(EpisodeKey(scenarios[s].scenario.name,
+                                    scenarios[s].pairs[p].index,
+                                    suite.planners[v].name, r))) {
+            ++result->skipped;
+          } else {
+            tasks.push_back({s, p, r, v});
+          }
         }
       }
     }
@@ -103,7 +107,7 @@ std::vector<Task> PlanTasks(const Suite& suite,
 EpisodeResult RunTask(const Suite& suite, const PreparedScenario& ps,
                       const Task& t, const std::atomic<bool>& cancel) {
   const PlannerVariant& variant = suite.planners[t.variant];
-  EpisodeSetup setup = MakeEpisodeSetup(suite, ps, t.pair, variant);
+  EpisodeSetup setup = MakeEpisodeSetup(suite, ps, t.pair, t.repeat, variant);
   setup.cancel = &cancel;
   try {
     std::unique_ptr<Planner> planner =

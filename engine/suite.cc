@@ -124,6 +124,16 @@ void ReadRunOptions(const JsonNode& root, Suite* suite) {
     root.At("overrides").ExpectObject();
     suite->overrides = root.raw()["overrides"];
   }
+  if (root.Has("repeats")) {
+    // Every scenario's trials per pair, as an override of its episodes
+    // (the scenario validates the value).
+    const JsonNode repeats = root.At("repeats");
+    repeats.Int();
+    suite->overrides["episodes"]["repeats"] = repeats.raw();
+  }
+  if (root.Has("perturbation")) {
+    suite->perturbation = ParsePerturbation(root.At("perturbation"));
+  }
   if (root.Has("seed")) {
     const int seed = root.At("seed").Int();
     if (seed < 0) {
@@ -241,7 +251,7 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
   }
   root.ExpectOnlyKeys({"schema", "name", "description", "scenarios", "planners",
                        "segmentation", "odometry", "overrides", "seed",
-                       "record_trajectories"});
+                       "record_trajectories", "repeats", "perturbation"});
   suite.name = root.At("name").String();
   suite.description = root.StringOr("description", "");
   ReadRunOptions(root, &suite);

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/perturbation.h"
 #include "planners/registry/registry.h"
 #include "world/sensors/odometry.h"
 #include "world/sensors/segmentation.h"
@@ -40,6 +41,7 @@ struct Suite {
   std::vector<PlannerVariant> planners;
   SegmentationSpec segmentation;
   OdometrySpec odometry;
+  PerturbationSpec perturbation;  // For scenarios that run repeats.
   nlohmann::json overrides = nlohmann::json::object();
   uint64_t seed = 0;  // Mixed into pair draws and episode streams; 0 = as is.
   bool record_trajectories = false;

@@ -216,6 +216,7 @@ nlohmann::json ToJson(const EpisodeResult& r) {
   nlohmann::json j = {
       {"scenario", r.scenario},
       {"pair", r.pair},
+      {"repeat", r.repeat},
       {"planner", r.planner},
       {"outcome", OutcomeName(r.outcome)},
       {"reason", r.reason},
@@ -254,13 +255,20 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   EpisodeResult r;
   r.scenario = j["scenario"].get<std::string>();
   r.pair = j["pair"].get<int>();
+  if (j.contains("repeat")) {  // Absent before repeats: the one trial, 0.
+    if (!j["repeat"].is_number_integer() || j["repeat"].get<int>() < 0) {
+      throw std::invalid_argument("\"repeat\" must be an integer >= 0");
+    }
+    r.repeat = j["repeat"].get<int>();
+  }
   r.planner = j["planner"].get<std::string>();
   r.outcome = OutcomeFromName(j["outcome"].get<std::string>());
   r.reason = j.value("reason", "");
   r.min_clearance_m = std::numeric_limits<double>::infinity();
   std::set<std::string> known = {
-      "scenario",         "pair",       "planner",        "outcome",
-      "reason",           "compute_ms", "compute_cpu_ms", "compute_hist",
+      "scenario",         "pair",           "repeat",
+      "planner",          "outcome",        "reason",
+      "compute_ms",       "compute_cpu_ms", "compute_hist",
       "compute_cpu_hist", "trajectory"};
   for (const MetricDef& m : EpisodeMetrics()) {
     known.insert(std::string(m.key));

@@ -51,6 +51,7 @@ struct TrajectorySample {
 struct EpisodeResult {
   std::string scenario;
   int pair = 0;
+  int repeat = 0;  // The trial of the pair, 0..K-1.
   std::string planner;
   Outcome outcome = Outcome::kTimeout;
   std::string reason;  // Why it ended, in words (errors, collisions).

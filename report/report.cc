@@ -15,12 +15,13 @@
 namespace povbench {
 
 std::string EpisodeKey(const std::string& scenario, int pair,
-                       const std::string& planner) {
-  return scenario + "\x1f" + std::to_string(pair) + "\x1f" + planner;
+                       const std::string& planner, int repeat) {
+  return scenario + "\x1f" + std::to_string(pair) + "\x1f" + planner + "\x1f" +
+         std::to_string(repeat);
 }
 
 std::string EpisodeKey(const EpisodeResult& e) {
-  return EpisodeKey(e.scenario, e.pair, e.planner);
+  return EpisodeKey(e.scenario, e.pair, e.planner, e.repeat);
 }
 
 std::string PairKey(const std::string& scenario, int pair) {
@@ -29,6 +30,10 @@ std::string PairKey(const std::string& scenario, int pair) {
 
 std::string PairKey(const EpisodeResult& e) {
   return PairKey(e.scenario, e.pair);
+}
+
+std::string TrialKey(const EpisodeResult& e) {
+  return PairKey(e.scenario, e.pair) + "\x1f" + std::to_string(e.repeat);
 }
 
 void ExpectSameRun(const Report& report, const std::string& fingerprint,

@@ -66,14 +66,20 @@ struct Report {
   std::vector<Comparison> comparisons;
 };
 
-// The key that identifies an episode in a run: scenario, pair, planner.
+// The key that identifies an episode in a run: scenario, pair, planner,
+// repeat (the trial of the pair; 0 in reports from before repeats).
 std::string EpisodeKey(const EpisodeResult& e);
 std::string EpisodeKey(const std::string& scenario, int pair,
-                       const std::string& planner);
+                       const std::string& planner, int repeat);
 
-// The key of a pair of a scenario, shared by every planner's episode on it.
+// The key of a pair of a scenario, shared by every planner's episodes on
+// it, whatever the repeat.
 std::string PairKey(const std::string& scenario, int pair);
 std::string PairKey(const EpisodeResult& e);
+
+// The key of one trial of a pair (pair and repeat), shared by every
+// planner's episode on it: the unit of an episode-level paired test.
+std::string TrialKey(const EpisodeResult& e);
 
 // Throws InputError naming `file` unless `report` was made by the run with
 // `fingerprint` (the same suite and options); `advice` ends the message.

@@ -64,14 +64,24 @@ uint8_t ReadClassId(const JsonNode& node) {
 
 namespace {
 
+// More trials than this per pair is a mistake, not a study.
+constexpr int kMaxRepeats = 1000;
+
 void ReadEpisodes(const JsonNode& node, EpisodeSpec* e) {
-  node.ExpectOnlyKeys({"pairs", "seed", "min_distance", "max_distance",
-                       "clearance", "time_limit", "goal_tolerance",
-                       "stuck_window", "stuck_progress"});
+  node.ExpectOnlyKeys({"pairs", "repeats", "seed", "min_distance",
+                       "max_distance", "clearance", "time_limit",
+                       "goal_tolerance", "stuck_window", "stuck_progress"});
   if (node.Has("pairs")) {
     e->pairs = node.At("pairs").Int();
     if (e->pairs < 1) {
       node.At("pairs").Fail("must be >= 1");
+    }
+  }
+  if (node.Has("repeats")) {
+    e->repeats = node.At("repeats").Int();
+    if (e->repeats < 1 || e->repeats > kMaxRepeats) {
+      node.At("repeats").Fail("must be within [1, " +
+                              std::to_string(kMaxRepeats) + "]");
     }
   }
   if (node.Has("seed")) {

@@ -51,6 +51,8 @@ struct TerrainRegion {
 
 struct EpisodeSpec {
   int pairs = 20;
+  // Trials of each pair; more than one perturbs each (engine/perturbation.h).
+  int repeats = 1;
   uint64_t seed = 1;
   double min_distance = 8.0;
   double max_distance = 25.0;
