@@ -5,6 +5,7 @@ add_library(povbench_report
   episode_result.cc
   gate.cc
   metrics.cc
+  pair_estimates.cc
   report.cc
   report_io.cc
   stats.cc

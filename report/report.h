@@ -22,7 +22,15 @@ struct SummaryRow {
   int n = 0;
   int successes = 0;
   double success_rate = 0.0;
-  std::pair<double, double> success_ci95{0.0, 1.0};  // Wilson.
+  // Wilson when every pair ran once; a cluster bootstrap over pairs when
+  // pairs ran several trials (report/pair_estimates.h).
+  std::pair<double, double> success_ci95{0.0, 1.0};
+  int pairs = 0;    // Distinct start/goal pairs (n counts trials).
+  int repeats = 1;  // K: the most trials a pair ran.
+  // With K > 1: the share of pairs whose trials ended differently, and
+  // pair-level 95 % intervals of SPL, path length (common) and time.
+  double sensitivity = 0.0;
+  std::map<std::string, std::pair<double, double>, std::less<>> metric_ci95;
   // Pairs every planner of the report completed ("common successes"): the
   // metrics pooled over them compare like with like.
   int n_common = 0;
@@ -57,6 +65,13 @@ struct Comparison {
   int n_common = 0;                 // Pairs both completed.
   double path_median_diff_m = 0.0;  // Median of a - b over them.
   double wilcoxon_p = 1.0;
+  // With repeats (K > 1) the counts above are over trials; the test of
+  // record is on the pairs: the mean of a's minus b's per-pair success
+  // probability, by a paired sign-flip permutation test.
+  int repeats = 1;
+  int tested_pairs = 0;
+  double pair_success_diff = 0.0;
+  double permutation_p = 1.0;
 };
 
 struct Report {

@@ -26,6 +26,8 @@ nlohmann::json SummaryJson(const SummaryRow& r) {
       {"success_rate", r.success_rate},
       {"success_ci95", {r.success_ci95.first, r.success_ci95.second}},
       {"n_common", r.n_common},
+      {"pairs", r.pairs},
+      {"repeats", r.repeats},
       {"outcomes", outcomes},
       {"compute_ms",
        {{"mean", r.compute_mean_ms},
@@ -34,6 +36,12 @@ nlohmann::json SummaryJson(const SummaryRow& r) {
         {"max", r.compute_max_ms}}},
       {"compute_cpu_ms",
        {{"p50", r.compute_cpu_p50_ms}, {"p95", r.compute_cpu_p95_ms}}}};
+  if (r.repeats > 1) {
+    j["sensitivity"] = r.sensitivity;
+    for (const auto& [key, ci] : r.metric_ci95) {
+      j["ci95"][key] = {ci.first, ci.second};
+    }
+  }
   for (const auto& [key, value] : r.metrics) {
     const MetricDef* m = FindMetric(key);
     if (m != nullptr && m->decimals == 0) {
@@ -74,6 +82,12 @@ nlohmann::json ToJson(const Report& report) {
                            {"n_common", c.n_common},
                            {"path_median_diff_m", c.path_median_diff_m},
                            {"wilcoxon_p", c.wilcoxon_p}});
+    if (c.repeats > 1) {
+      comparisons.back()["repeats"] = c.repeats;
+      comparisons.back()["tested_pairs"] = c.tested_pairs;
+      comparisons.back()["pair_success_diff"] = c.pair_success_diff;
+      comparisons.back()["permutation_p"] = c.permutation_p;
+    }
   }
   j["comparisons"] = std::move(comparisons);
   j["metrics"] = MetricTableJson();

@@ -5,7 +5,9 @@
 #include <optional>
 #include <set>
 
+#include "common/random.h"
 #include "report/metrics.h"
+#include "report/pair_estimates.h"
 #include "report/report.h"
 #include "report/stats.h"
 
@@ -59,7 +61,8 @@ std::optional<double> Pooled(const MetricDef& m,
     }
     any = true;
     if ((m.pool == Pool::kMeanOverSuccess && !e->success()) ||
-        (m.pool == Pool::kMeanOverCommon && !common_pairs.count(PairKey(*e)))) {
+        (m.pool == Pool::kMeanOverCommon &&
+         !common_pairs.count(TrialKey(*e)))) {
       continue;
     }
     values.push_back(m.pool == Pool::kCountCollided
@@ -106,11 +109,20 @@ SummaryRow SummarizeRow(const std::string& scenario, const std::string& planner,
   for (const EpisodeResult* e : episodes) {
     ++outcomes[OutcomeName(e->outcome)];
     row.successes += e->success();
-    row.n_common += common_pairs.count(PairKey(*e)) > 0;
+    row.n_common += common_pairs.count(TrialKey(*e)) > 0;
   }
   row.success_rate =
       row.n > 0 ? static_cast<double>(row.successes) / row.n : 0.0;
-  row.success_ci95 = WilsonInterval(row.successes, row.n);
+  const PairEstimates est = EstimateByPair(
+      episodes, common_pairs, HashString(scenario + "\x1f" + planner));
+  row.pairs = est.pairs;
+  row.repeats = std::max(1, est.max_trials);
+  row.success_ci95 =
+      row.repeats > 1 ? est.success_ci95 : WilsonInterval(row.successes, row.n);
+  if (row.repeats > 1) {
+    row.sensitivity = est.sensitivity;
+    row.metric_ci95 = est.metric_ci95;
+  }
   for (const MetricDef& m : EpisodeMetrics()) {
     if (m.pool == Pool::kNone) {
       continue;
@@ -127,6 +139,43 @@ SummaryRow SummarizeRow(const std::string& scenario, const std::string& planner,
     row.outcomes.emplace_back(name, count);
   }
   return row;
+}
+
+std::vector<const EpisodeResult*> Values(
+    const std::map<std::string, const EpisodeResult*>& by_trial) {
+  std::vector<const EpisodeResult*> out;
+  for (const auto& [key, e] : by_trial) {
+    out.push_back(e);
+  }
+  return out;
+}
+
+// The pair-level test when pairs ran several trials.
+void ComparePairs(const std::map<std::string, const EpisodeResult*>& of_a,
+                  const std::map<std::string, const EpisodeResult*>& of_b,
+                  Comparison* c) {
+  const std::vector<const EpisodeResult*> a = Values(of_a);
+  const std::vector<const EpisodeResult*> b = Values(of_b);
+  c->repeats = std::max(MostTrialsPerPair(a), MostTrialsPerPair(b));
+  if (c->repeats <= 1) {
+    return;
+  }
+  const std::map<std::string, double> pa = PairSuccessProbabilities(a);
+  const std::map<std::string, double> pb = PairSuccessProbabilities(b);
+  std::vector<double> differences;
+  for (const auto& [pair, p] : pa) {
+    if (const auto it = pb.find(pair); it != pb.end()) {
+      differences.push_back(p - it->second);
+    }
+  }
+  c->tested_pairs = static_cast<int>(differences.size());
+  double sum = 0.0;
+  for (double d : differences) {
+    sum += d;
+  }
+  c->pair_success_diff = differences.empty() ? 0.0 : sum / differences.size();
+  c->permutation_p = SignFlipPermutationP(
+      differences, HashString(c->scenario + "\x1f" + c->a + "\x1f" + c->b));
 }
 
 Comparison Compare(const std::string& scenario, const std::string& a,
@@ -158,6 +207,7 @@ Comparison Compare(const std::string& scenario, const std::string& a,
   c.n_common = static_cast<int>(differences.size());
   c.path_median_diff_m = Quantile(differences, 0.5);
   c.wilcoxon_p = WilcoxonSignedRank(differences).p;
+  ComparePairs(of_a, of_b, &c);
   return c;
 }
 
@@ -165,19 +215,19 @@ Comparison Compare(const std::string& scenario, const std::string& a,
 
 namespace {
 
-// A group's episodes (a scenario, or "all") by planner, then by pair key.
+// A group's episodes (a scenario, or "all") by planner, then by trial key.
 using ByPlanner =
     std::map<std::string, std::map<std::string, const EpisodeResult*>>;
 
 // Episodes in order: scenario and planner in their first-seen order (as
-// context.order gives it), pairs ascending.
+// context.order gives it), pairs and repeats ascending.
 void SortEpisodes(const std::vector<std::string>& scenarios,
                   const std::vector<std::string>& planners, Report* report) {
   auto rank = [](const std::vector<std::string>& order, const std::string& x) {
     return std::find(order.begin(), order.end(), x) - order.begin();
   };
   auto key = [&](const EpisodeResult& e) {
-    return std::make_tuple(rank(scenarios, e.scenario), e.pair,
+    return std::make_tuple(rank(scenarios, e.scenario), e.pair, e.repeat,
                            rank(planners, e.planner));
   };
   std::stable_sort(report->episodes.begin(), report->episodes.end(),
@@ -186,7 +236,7 @@ void SortEpisodes(const std::vector<std::string>& scenarios,
                    });
 }
 
-// The pairs every planner present completed.
+// The trials (pair and repeat) every planner present completed.
 std::set<std::string> CommonSuccesses(const std::vector<std::string>& planners,
                                       const ByPlanner& per_planner) {
   std::set<std::string> common;
@@ -252,9 +302,9 @@ void Summarize(Report* report) {
   SortEpisodes(scenarios, planners, report);
   std::map<std::string, ByPlanner> by;  // Scenario or "all".
   for (const EpisodeResult& e : report->episodes) {
-    const std::string pair = PairKey(e);
-    by[e.scenario][e.planner][pair] = &e;
-    by["all"][e.planner][pair] = &e;
+    const std::string trial = TrialKey(e);
+    by[e.scenario][e.planner][trial] = &e;
+    by["all"][e.planner][trial] = &e;
   }
   std::vector<std::string> groups = scenarios;
   if (scenarios.size() > 1) {

@@ -231,15 +231,36 @@ Cell MetricCell(const MetricDef& m, const SummaryRow& s) {
   if (m.pool == Pool::kMeanOverCommon) {
     text += " (" + std::to_string(s.n_common) + ")";
   }
+  // With repeats, the pair-level interval (report/pair_estimates.h).
+  if (const auto ci = s.metric_ci95.find(m.summary_key);
+      ci != s.metric_ci95.end()) {
+    text += " [" + Fixed(ci->second.first, m.decimals) + ", " +
+            Fixed(ci->second.second, m.decimals) + "]";
+  }
   return {text};
+}
+
+bool HasRepeats(const Report& report) {
+  for (const SummaryRow& s : report.summary) {
+    if (s.repeats > 1) {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::string LongTable(const Report& report, TableFormat format) {
   const std::vector<const MetricDef*> columns = Columns(report);
-  std::vector<std::string> header = {"Scenario", "Planner", "n",
-                                     "Success [95% CI]"};
+  // With repeats: pairs x trials, and the share of pairs whose trials
+  // ended differently, as the last column.
+  const bool repeats = HasRepeats(report);
+  std::vector<std::string> header = {
+      "Scenario", "Planner", repeats ? "Pairs x K" : "n", "Success [95% CI]"};
   for (const MetricDef* m : columns) {
     header.emplace_back(m ? m->header : "Compute p50/p95 ms");
+  }
+  if (repeats) {
+    header.emplace_back("Sensitivity");
   }
   std::vector<bool> numeric(header.size(), true);
   numeric[0] = numeric[1] = false;
@@ -257,7 +278,8 @@ std::string LongTable(const Report& report, TableFormat format) {
     Row row = {
         {s.scenario},
         {s.planner},
-        {std::to_string(s.n)},
+        {repeats ? std::to_string(s.pairs) + " x " + std::to_string(s.repeats)
+                 : std::to_string(s.n)},
         {Fixed(s.success_rate, 2) + " [" + Fixed(s.success_ci95.first, 2) +
          ", " + Fixed(s.success_ci95.second, 2) + "]"}};
     values[3].push_back(s.success_rate);
@@ -269,6 +291,9 @@ std::string LongTable(const Report& report, TableFormat format) {
                              Fixed(s.compute_p95_ms, 3)});
       values[4 + k].push_back(m ? s.Metric(m->summary_key) : s.compute_p50_ms);
       valid[4 + k].push_back(m ? HasValue(*m, s) : true);
+    }
+    if (repeats) {
+      row.push_back({Fixed(s.sensitivity, 2)});
     }
     rows.push_back(std::move(row));
   }
@@ -340,13 +365,27 @@ std::string WideTable(const Report& report, TableFormat format) {
   return Render(header, rows, format, numeric, {});
 }
 
+bool ComparesRepeats(const Report& report) {
+  for (const Comparison& c : report.comparisons) {
+    if (c.repeats > 1) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// With repeats the counts are of trials, and the test of record is the
+// pair-level one in the last two columns.
 std::string TestsTable(const Report& report, TableFormat format) {
-  const std::vector<std::string> header = {
-      "Scenario",          "A vs B",    "Pairs",
-      "A only / B only",   "McNemar p", "Both done",
-      "Path A-B median m", "Wilcoxon p"};
-  const std::vector<bool> numeric = {false, false, true, true,
-                                     true,  true,  true, true};
+  const bool repeats = ComparesRepeats(report);
+  std::vector<std::string> header = {
+      "Scenario",  "A vs B",    repeats ? "Trials" : "Pairs", "A only / B only",
+      "McNemar p", "Both done", "Path A-B median m",          "Wilcoxon p"};
+  if (repeats) {
+    header.insert(header.end(), {"Pair success A-B", "Permutation p"});
+  }
+  std::vector<bool> numeric(header.size(), true);
+  numeric[0] = numeric[1] = false;
   std::vector<Row> rows;
   std::vector<size_t> starts;
   std::string scenario;
@@ -364,6 +403,11 @@ std::string TestsTable(const Report& report, TableFormat format) {
          {std::to_string(c.n_common)},
          {c.n_common > 0 ? Fixed(c.path_median_diff_m, 2) : "-"},
          {c.n_common > 0 ? PValue(c.wilcoxon_p) : "-"}});
+    if (repeats) {
+      rows.back().push_back({Fixed(c.pair_success_diff, 3) + " (" +
+                             std::to_string(c.tested_pairs) + ")"});
+      rows.back().push_back({PValue(c.permutation_p)});
+    }
   }
   return Render(header, rows, format, numeric, starts);
 }
@@ -380,6 +424,13 @@ std::string FormatTables(const Report& report, TableFormat format,
       out +=
           "Paired tests (McNemar exact on success, Wilcoxon signed-rank on "
           "path length over the pairs both completed):\n\n";
+      if (ComparesRepeats(report)) {
+        out +=
+            "With repeats, McNemar and Wilcoxon count trials, which are not "
+            "independent; the test of record is the paired sign-flip "
+            "permutation test on per-pair success probabilities (last "
+            "columns: their mean difference over the pairs, and p).\n\n";
+      }
     }
     out += TestsTable(report, format);
   }
