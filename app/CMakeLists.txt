@@ -9,6 +9,7 @@ add_library(povbench_app
   merge_command.cc
   planners_command.cc
   plugins.cc
+  power_command.cc
   progress.cc
   render_command.cc
   run_command.cc

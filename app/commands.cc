@@ -45,6 +45,19 @@ const std::map<std::string, Command>& Commands() {
       {"planners",
        {RunPlannersCommand,
         "planners [--plugin lib.so] [--json]   planners and their parameters"}},
+      {"power",
+       {RunPowerCommand,
+        "power R.json [--effect D] [--alpha A] [--power P] [--format "
+        "md|csv|json]\n"
+        "      start/goal pairs needed to detect each two planners' "
+        "difference in\n"
+        "      success rate (defaults: observed difference, alpha 0.05 "
+        "two-sided,\n"
+        "      power 0.80): n = ceil(((z(1-A/2) + z(P)) * s_d / effect)^2), "
+        "s_d the\n"
+        "      sd over pairs of the per-pair success-rate differences (paired "
+        "normal\n"
+        "      approximation; K trials a pair); docs/power.md"}},
       {"table",
        {RunTableCommand,
         "table R.json... [--format md|csv|latex] [--layout long|wide]\n"

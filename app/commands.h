@@ -24,6 +24,10 @@ int RunPlannersCommand(const std::vector<std::string>& argv);
 int RunGateCommand(const std::vector<std::string>& argv);
 // `povbench table R.json... [--format md|csv|latex] [--layout long|wide]`.
 int RunTableCommand(const std::vector<std::string>& argv);
+// `povbench power R.json [--effect D] [--alpha A] [--power P] [--format
+// md|csv|json]`: start/goal pairs needed to detect each two planners'
+// difference in success rate (report/power.h).
+int RunPowerCommand(const std::vector<std::string>& argv);
 // `povbench import WORLD.world [--barn] [--path path_N.npy] --out
 // SCENARIO.json`: a scenario from a Gazebo world's static cylinders and
 // boxes, with the BARN protocol's pair and limits under --barn and BARN's

@@ -1,10 +1,12 @@
 # Reports: episode results and the metric table, summaries, statistics,
-# report files, comparison tables, the CI gate and merging. Plain data and
-# JSON: no Box2D, no OpenCV, no planners, so any tool can read reports.
+# report files, comparison tables, sample sizes (power), the CI gate and
+# merging. Plain data and JSON: no Box2D, no OpenCV, no planners, so any
+# tool can read reports.
 add_library(povbench_report
   episode_result.cc
   gate.cc
   metrics.cc
+  power.cc
   report.cc
   report_io.cc
   stats.cc

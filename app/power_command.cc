@@ -1,0 +1,85 @@
+#include <iostream>
+#include <sstream>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "common/fixed_text.h"
+#include "common/input_error.h"
+#include "report/power.h"
+
+namespace povbench {
+
+namespace {
+
+// The number of `--name` when given, else `fallback`; it must lie in
+// (lo, hi) or, with `hi_closed`, (lo, hi].
+double Setting(const CliArgs& args, const std::string& name, double fallback,
+               double lo, double hi, bool hi_closed = false) {
+  if (!args.Has(name)) {
+    return fallback;
+  }
+  const double x = args.Numbers(name, 1)[0];
+  if (!(x > lo && (x < hi || (hi_closed && x == hi)))) {
+    args.Fail("--" + name, "must be in (" + Fixed(lo, 0) + ", " + Fixed(hi, 0) +
+                               (hi_closed ? "]" : ")") + " (got " +
+                               *args.Value(name) + ")");
+  }
+  return x;
+}
+
+PowerOptions ParseOptions(const CliArgs& args) {
+  PowerOptions options;
+  options.alpha = Setting(args, "alpha", 0.05, 0.0, 1.0);
+  options.power = Setting(args, "power", 0.80, 0.0, 1.0);
+  if (options.power <= options.alpha / 2.0) {
+    // Then z_{1-alpha/2} + z_power <= 0: no pair count means anything.
+    std::ostringstream half;
+    half << options.alpha / 2.0;
+    args.Fail("--power", "must be more than alpha / 2 = " + half.str() +
+                             " (got " + *args.Value("power") + ")");
+  }
+  if (args.Has("effect")) {
+    options.effect = Setting(args, "effect", 0.0, 0.0, 1.0, true);
+  }
+  return options;
+}
+
+PowerFormat ParsePowerFormat(const CliArgs& args) {
+  const std::string text = args.ValueOr("format", "md");
+  if (text == "md" || text == "markdown") {
+    return PowerFormat::kMarkdown;
+  }
+  if (text == "csv") {
+    return PowerFormat::kCsv;
+  }
+  if (text == "json") {
+    return PowerFormat::kJson;
+  }
+  args.Fail("--format",
+            "unknown format \"" + text + "\" (known: md, csv, json)");
+}
+
+}  // namespace
+
+int RunPowerCommand(const std::vector<std::string>& argv) {
+  const CliArgs args("power", argv,
+                     {{"effect"}, {"alpha"}, {"power"}, {"format"}});
+  if (args.positional().size() != 1) {
+    args.Fail("arguments",
+              "usage: povbench power R.json [--effect D] [--alpha A] "
+              "[--power P] [--format md|csv|json]");
+  }
+  const PowerOptions options = ParseOptions(args);
+  const PowerFormat format = ParsePowerFormat(args);
+  const std::string& file = args.positional()[0];
+  const Report report = ReadReport(file);
+  const std::vector<PowerRow> rows = PowerAnalysis(report, options);
+  if (rows.empty()) {
+    throw InputError(file, "episodes",
+                     "no scenario with two planners: nothing to compare");
+  }
+  std::cout << FormatPower(rows, options, format);
+  return 0;
+}
+
+}  // namespace povbench
