@@ -96,4 +96,17 @@ CommandResult RunPovbench(const std::string& arguments) {
   return result;
 }
 
+nlohmann::json DeterministicEpisodes(const Report& report) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const EpisodeResult& e : report.episodes) {
+    nlohmann::json j = ToJson(e);
+    for (const char* key :
+         {"compute_ms", "compute_cpu_ms", "compute_hist", "compute_cpu_hist"}) {
+      j.erase(key);
+    }
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 }  // namespace povbench::testing

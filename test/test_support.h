@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/episode_result.h"
+#include "report/report.h"
 #include "world/scenario/scenario.h"
 
 namespace povbench::testing {
@@ -40,5 +41,9 @@ CommandResult RunPovbench(const std::string& arguments);
 
 // A fresh directory under the system temporary directory.
 std::string TempDir(const std::string& name);
+
+// A report's episodes without what depends on the machine (compute times):
+// what must be equal across jobs, shards and resumes.
+nlohmann::json DeterministicEpisodes(const Report& report);
 
 }  // namespace povbench::testing

@@ -14,20 +14,6 @@ namespace {
 const std::string kTiny =
     testing::SourcePath("test/report/data/tiny_suite.json");
 
-// The episodes without what depends on the machine (compute times).
-nlohmann::json Deterministic(const Report& report) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const EpisodeResult& e : report.episodes) {
-    nlohmann::json j = ToJson(e);
-    for (const char* key :
-         {"compute_ms", "compute_cpu_ms", "compute_hist", "compute_cpu_hist"}) {
-      j.erase(key);
-    }
-    out.push_back(std::move(j));
-  }
-  return out;
-}
-
 Report RunTiny(const std::string& out, const std::string& extra) {
   const auto r = testing::RunPovbench("run " + kTiny + " --quiet --out " + out +
                                       " --planners povnav,i-dwa " + extra);
@@ -41,7 +27,8 @@ TEST(Repeats, TrialsAreTheSameWhateverTheJobsAndShards) {
   const Report two = RunTiny(dir + "/two.json", "--repeats 3 --jobs 2");
   // 2 scenarios x 2 pairs x 3 trials x 2 planners.
   ASSERT_EQ(one.episodes.size(), 24u);
-  EXPECT_EQ(Deterministic(one), Deterministic(two));
+  EXPECT_EQ(testing::DeterministicEpisodes(one),
+            testing::DeterministicEpisodes(two));
   std::string parts;
   for (int i = 1; i <= 2; ++i) {
     const std::string part = dir + "/part" + std::to_string(i) + ".json";
@@ -51,15 +38,16 @@ TEST(Repeats, TrialsAreTheSameWhateverTheJobsAndShards) {
   const auto merged =
       testing::RunPovbench("merge --out " + dir + "/merged.json" + parts);
   ASSERT_EQ(merged.status, 0) << merged.err;
-  EXPECT_EQ(Deterministic(ReadReport(dir + "/merged.json")),
-            Deterministic(one));
+  EXPECT_EQ(testing::DeterministicEpisodes(ReadReport(dir + "/merged.json")),
+            testing::DeterministicEpisodes(one));
 }
 
 TEST(Repeats, OneRepeatIsThePlainRun) {
   const std::string dir = testing::TempDir("repeats_one");
   const Report plain = RunTiny(dir + "/plain.json", "--jobs 2");
   const Report one = RunTiny(dir + "/one.json", "--jobs 2 --repeats 1");
-  EXPECT_EQ(Deterministic(plain), Deterministic(one));
+  EXPECT_EQ(testing::DeterministicEpisodes(plain),
+            testing::DeterministicEpisodes(one));
   for (const EpisodeResult& e : plain.episodes) {
     EXPECT_EQ(e.repeat, 0);
   }
@@ -73,7 +61,8 @@ TEST(Repeats, TrialsArePerturbedAndKeyedByThePerturbationSeed) {
   const Report again = RunTiny(dir + "/again.json", "--repeats 3 --jobs 2");
   const Report b =
       RunTiny(dir + "/b.json", "--repeats 3 --jobs 2 --perturbation-seed 7");
-  EXPECT_EQ(Deterministic(a), Deterministic(again));
+  EXPECT_EQ(testing::DeterministicEpisodes(a),
+            testing::DeterministicEpisodes(again));
   std::map<std::string, std::set<double>> paths;  // By pair and planner.
   std::set<int> repeats;
   for (const EpisodeResult& e : a.episodes) {

@@ -27,20 +27,6 @@ using ::testing::HasSubstr;
 const std::string kTiny =
     testing::SourcePath("test/report/data/tiny_suite.json");
 
-// The episodes without what depends on the machine (compute times).
-nlohmann::json Deterministic(const Report& report) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const EpisodeResult& e : report.episodes) {
-    nlohmann::json j = ToJson(e);
-    j.erase("compute_ms");
-    j.erase("compute_cpu_ms");
-    j.erase("compute_hist");
-    j.erase("compute_cpu_hist");
-    out.push_back(std::move(j));
-  }
-  return out;
-}
-
 Report RunCli(const std::string& out, const std::string& extra) {
   const auto r = testing::RunPovbench("run " + kTiny + " --quiet --out " + out +
                                       " " + extra);
@@ -53,7 +39,8 @@ TEST(Run, JobsOneAndTwoGiveIdenticalEpisodes) {
   const Report one = RunCli(dir + "/one.json", "--jobs 1");
   const Report two = RunCli(dir + "/two.json", "--jobs 2");
   ASSERT_EQ(one.episodes.size(), 12u);  // 2 scenarios x 2 pairs x 3 planners.
-  EXPECT_EQ(Deterministic(one), Deterministic(two));
+  EXPECT_EQ(testing::DeterministicEpisodes(one),
+            testing::DeterministicEpisodes(two));
   EXPECT_FALSE(std::filesystem::exists(JournalPath(dir + "/one.json")));
 }
 
@@ -71,7 +58,8 @@ TEST(Run, ThreeShardsMergedEqualTheWholeRun) {
       testing::RunPovbench("merge --out " + dir + "/merged.json" + parts);
   ASSERT_EQ(merged.status, 0) << merged.err;
   const Report m = ReadReport(dir + "/merged.json");
-  EXPECT_EQ(Deterministic(m), Deterministic(whole));
+  EXPECT_EQ(testing::DeterministicEpisodes(m),
+            testing::DeterministicEpisodes(whole));
   ASSERT_EQ(m.summary.size(), whole.summary.size());
   for (size_t i = 0; i < m.summary.size(); ++i) {
     EXPECT_EQ(m.summary[i].successes, whole.summary[i].successes);
@@ -108,7 +96,8 @@ TEST(Run, KilledHalfwayAndResumedEqualsAnUninterruptedRun) {
   const Report partial = ReadReport(out);
   EXPECT_LT(partial.episodes.size(), whole.episodes.size());
   const Report resumed = RunCli(out, "--jobs 2 --resume");
-  EXPECT_EQ(Deterministic(resumed), Deterministic(whole));
+  EXPECT_EQ(testing::DeterministicEpisodes(resumed),
+            testing::DeterministicEpisodes(whole));
   EXPECT_FALSE(std::filesystem::exists(JournalPath(out)));
 }
 
