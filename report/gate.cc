@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "common/json_node.h"
+#include "common/random.h"
 #include "report/metrics.h"
+#include "report/pair_estimates.h"
 #include "report/stats.h"
 
 namespace povbench {
@@ -75,6 +78,74 @@ GateCheck CheckMetric(const MetricDef& m, const std::string& rule, double limit,
           ok};
 }
 
+// A per-episode value for a pair-level test: success (metric null), or the
+// metric as its row pools it (collided or not for counts; successes only
+// for means over successes or common pairs).
+std::optional<double> EpisodeValue(const MetricDef* m, const EpisodeResult& e) {
+  if (m == nullptr) {
+    return e.success() ? 1.0 : 0.0;
+  }
+  if (m->pool == Pool::kCountCollided) {
+    return e.outcome == Outcome::kCollision ? 1.0 : 0.0;
+  }
+  if ((m->pool == Pool::kMeanOverSuccess || m->pool == Pool::kMeanOverCommon) &&
+      !e.success()) {
+    return std::nullopt;
+  }
+  const std::optional<double> v = MetricValue(*m, e);
+  return v && std::isfinite(*v) ? v : std::nullopt;
+}
+
+// Per pair, the mean of a planner's values in one scenario (or all).
+std::map<std::string, double> PairMeans(const Report& report,
+                                        const std::string& scenario,
+                                        const std::string& planner,
+                                        const MetricDef* m) {
+  std::map<std::string, std::pair<double, int>> sums;
+  for (const EpisodeResult& e : report.episodes) {
+    if (e.planner != planner || (scenario != "all" && e.scenario != scenario)) {
+      continue;
+    }
+    if (const std::optional<double> v = EpisodeValue(m, e)) {
+      sums[PairKey(e)].first += *v;
+      ++sums[PairKey(e)].second;
+    }
+  }
+  std::map<std::string, double> out;
+  for (const auto& [key, s] : sums) {
+    out[key] = s.first / s.second;
+  }
+  return out;
+}
+
+// With repeats, whether a row's change is beyond noise: the paired
+// sign-flip test on per-pair means (current - baseline) over the pairs both
+// have; `worse` when their mean moved the way the metric calls worse.
+struct PairChange {
+  double p = 1.0;
+  bool worse = false;
+};
+PairChange PairLevelChange(const Report& baseline, const Report& current,
+                           const SummaryRow& row, const MetricDef* m) {
+  const auto was = PairMeans(baseline, row.scenario, row.planner, m);
+  const auto now = PairMeans(current, row.scenario, row.planner, m);
+  std::vector<double> differences;
+  double sum = 0.0;
+  for (const auto& [key, value] : now) {
+    if (const auto it = was.find(key); it != was.end()) {
+      differences.push_back(value - it->second);
+      sum += differences.back();
+    }
+  }
+  const bool higher_is_better = m == nullptr || m->better == Better::kHigher;
+  PairChange c;
+  c.worse = higher_is_better ? sum < 0.0 : sum > 0.0;
+  c.p = SignFlipPermutationP(
+      differences, HashString(row.scenario + "\x1f" + row.planner + "\x1f" +
+                              (m ? std::string(m->key) : "success")));
+  return c;
+}
+
 // Paired success counts of a planner in one scenario (or all) between the
 // two reports: pairs only the baseline completed, and only the current.
 std::pair<int, int> PairedChange(const Report& baseline, const Report& current,
@@ -112,6 +183,68 @@ double MachineSpeedMs(const Report& report) {
                                                        : 0.0;
 }
 
+// Compute p95 against the baseline's, with the machines' speed ratio.
+GateCheck CheckCompute(const SummaryRow& was, const SummaryRow& now,
+                       const GateRules& rules, double machine_scale) {
+  // A report from before CPU times were kept has none: use wall time.
+  const bool cpu = rules.compute_clock == "cpu" &&
+                   was.compute_cpu_p95_ms > 0.0 && now.compute_cpu_p95_ms > 0.0;
+  const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
+  const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
+  const double ceiling = machine_scale * rules.compute_p95_ratio *
+                         std::max(before, rules.compute_floor_ms);
+  return {now.scenario,
+          now.planner,
+          cpu ? "compute p95 ms (cpu)" : "compute p95 ms",
+          Fixed(before, 3),
+          Fixed(after, 3),
+          "<= " + Fixed(ceiling, 3),
+          after <= ceiling};
+}
+
+// With repeats, a row's trials are K draws of each pair: a change fails
+// only when it is beyond its limit and significant on the pairs (the paired
+// sign-flip test at mcnemar_alpha), so that another perturbation seed of
+// the same code does not fail.
+std::vector<GateCheck> CheckRowOfRepeats(
+    const Report& baseline, const Report& current, const SummaryRow& was,
+    const SummaryRow& now, const GateRules& rules, double machine_scale) {
+  std::vector<GateCheck> checks;
+  const double alpha = std::max(rules.mcnemar_alpha, 0.0);
+  auto pair_level = [&](GateCheck c, const MetricDef* m) {
+    const PairChange change = PairLevelChange(baseline, current, now, m);
+    c.rule += " (pairs)";
+    c.current += ", pairs p = " + Fixed(change.p, 3);
+    c.limit += ", or not p < " + Fixed(alpha, 3);
+    c.passed = c.passed || !(change.worse && change.p < alpha);
+    checks.push_back(std::move(c));
+  };
+  if (rules.success_drop >= 0.0) {
+    const double floor = was.success_rate - rules.success_drop;
+    pair_level({now.scenario, now.planner, "success rate",
+                Fixed(was.success_rate, 3), Fixed(now.success_rate, 3),
+                ">= " + Fixed(floor, 3), now.success_rate >= floor - 1e-12},
+               nullptr);
+  }
+  std::vector<std::pair<std::string, double>> limits = {
+      {"spl", rules.spl_drop}, {"collisions", rules.collisions_increase}};
+  limits.insert(limits.end(), rules.metric_limits.begin(),
+                rules.metric_limits.end());
+  for (const auto& [key, limit] : limits) {
+    const MetricDef* m = FindMetric(key);
+    if (limit >= 0.0 && m != nullptr && was.HasMetric(key) &&
+        now.HasMetric(key)) {
+      const std::string rule =
+          key == "spl" ? "SPL" : (key == "collisions" ? "collisions" : key);
+      pair_level(CheckMetric(*m, rule, limit, was, now), m);
+    }
+  }
+  if (rules.compute_p95_ratio >= 0.0) {
+    checks.push_back(CheckCompute(was, now, rules, machine_scale));
+  }
+  return checks;
+}
+
 // The checks of one (scenario, planner) row present in both reports, in
 // the order they print: success rate, paired drop, metrics, compute.
 std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
@@ -123,6 +256,9 @@ std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
     checks.push_back({now.scenario, now.planner, rule, std::move(b),
                       std::move(c), std::move(limit), ok});
   };
+  if (was.repeats > 1 || now.repeats > 1) {
+    return CheckRowOfRepeats(baseline, current, was, now, rules, machine_scale);
+  }
   if (rules.success_drop >= 0.0) {
     const double floor = was.success_rate - rules.success_drop;
     check("success rate", Fixed(was.success_rate, 3),
@@ -154,16 +290,7 @@ std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
     }
   }
   if (rules.compute_p95_ratio >= 0.0) {
-    // A report from before CPU times were kept has none: use wall time.
-    const bool cpu = rules.compute_clock == "cpu" &&
-                     was.compute_cpu_p95_ms > 0.0 &&
-                     now.compute_cpu_p95_ms > 0.0;
-    const double before = cpu ? was.compute_cpu_p95_ms : was.compute_p95_ms;
-    const double after = cpu ? now.compute_cpu_p95_ms : now.compute_p95_ms;
-    const double ceiling = machine_scale * rules.compute_p95_ratio *
-                           std::max(before, rules.compute_floor_ms);
-    check(cpu ? "compute p95 ms (cpu)" : "compute p95 ms", Fixed(before, 3),
-          Fixed(after, 3), "<= " + Fixed(ceiling, 3), after <= ceiling);
+    checks.push_back(CheckCompute(was, now, rules, machine_scale));
   }
   return checks;
 }

@@ -139,6 +139,44 @@ TEST(Gate, ComputeLimitsScaleWithTheMachinesSpeed) {
   EXPECT_DOUBLE_EQ(old.machine_scale, 1.0);
 }
 
+// `successes[p]` of `trials` trials on pair p, one scenario, planner "p".
+Report WithRepeats(const std::vector<int>& successes, int trials) {
+  Report r;
+  for (size_t pair = 0; pair < successes.size(); ++pair) {
+    for (int k = 0; k < trials; ++k) {
+      EpisodeResult e;
+      e.scenario = "e1";
+      e.pair = static_cast<int>(pair);
+      e.repeat = k;
+      e.planner = "p";
+      e.outcome = k < successes[pair] ? Outcome::kSuccess : Outcome::kTimeout;
+      e.spl = e.success() ? 0.9 : 0.0;
+      r.episodes.push_back(e);
+    }
+  }
+  Summarize(&r);
+  return r;
+}
+
+TEST(Gate, WithRepeatsADropMustBeSignificantOnThePairs) {
+  // Four pairs of 5 trials; two sensitive pairs lose 2 and 3 trials under
+  // another seed: 0.75 -> 0.50 is beyond the 0.10 limit, but two pairs
+  // cannot make a significant sign-flip test (p = 0.5), so it passes.
+  const Report base = WithRepeats({5, 5, 3, 2}, 5);
+  const Report noisy = WithRepeats({5, 5, 1, 0}, 5);
+  const GateResult g = Gate(base, noisy, GateRules{}, "r.json");
+  EXPECT_TRUE(g.passed) << FormatGate(g);
+  EXPECT_THAT(FormatGate(g), HasSubstr("success rate (pairs)"));
+  EXPECT_THAT(FormatGate(g), HasSubstr("pairs p = 0.500"));
+  // Ten pairs each losing 2 of 5 trials: 0.80 -> 0.40, and all ten pairs
+  // worse: exact p = 2 / 2^10 = 0.002, so it fails.
+  const Report wide = WithRepeats(std::vector<int>(10, 4), 5);
+  const Report regressed = WithRepeats(std::vector<int>(10, 2), 5);
+  const GateResult r = Gate(wide, regressed, GateRules{}, "r.json");
+  EXPECT_FALSE(r.passed);
+  EXPECT_THAT(FormatGate(r), HasSubstr("pairs p = 0.002"));
+}
+
 TEST(Gate, PairedDropByMcNemarAndRulesOff) {
   // Ten pairs lost in one scenario of 20 pairs: significant, p = 0.002.
   Report base;
