@@ -89,6 +89,40 @@ def summary_rows(report):
     return {(r["scenario"], r["planner"]): r for r in report["summary"]}
 
 
+def repeats(report):
+    """K: the most trials a pair ran (1 in reports from before repeats)."""
+    return max((r.get("repeats", 1) for r in report["summary"]), default=1)
+
+
+def interval_name(report):
+    return ("pair-bootstrap 95% intervals" if repeats(report) > 1
+            else "Wilson 95% intervals")
+
+
+def sensitivity(report, out):
+    """With repeats: per environment and planner, the share of pairs whose
+    trials did not all end alike."""
+    scenarios = order(report, "scenarios")
+    planners = order(report, "planners")
+    rows = summary_rows(report)
+    fig, ax = plt.subplots(figsize=(3.5, 2.2))
+    width = 0.8 / max(1, len(planners))
+    for i, p in enumerate(planners):
+        xs = [k + (i - (len(planners) - 1) / 2) * width
+              for k, s in enumerate(scenarios) if (s, p) in rows]
+        ys = [rows[(s, p)].get("sensitivity", 0.0) for s in scenarios if (s, p) in rows]
+        ax.bar(xs, ys, width * 0.9, color=PALETTE[i % len(PALETTE)], label=p)
+    ax.set_xticks(range(len(scenarios)))
+    ax.set_xticklabels(scenarios)
+    ax.set_ylim(0, 1.0)
+    ax.set_ylabel("share of pairs")
+    ax.set_xlabel("environment")
+    ax.set_title(f"Pairs whose {repeats(report)} trials ended differently")
+    ax.legend(ncol=min(len(planners), 3), loc="lower left", frameon=False,
+              bbox_to_anchor=(0, 1.08))
+    save(fig, out, "sensitivity")
+
+
 def success_by_variant(report, out, planners, rows):
     """Many variants (an ablation, a sweep): one row each, pooled over the
     environments, with its interval; bars per environment would be a wall."""
@@ -111,7 +145,7 @@ def success_by_variant(report, out, planners, rows):
     ax.set_xlim(-0.02, 1.05)
     ax.set_xlabel("success rate (all environments)")
     ax.grid(axis="x", linewidth=0.3, alpha=0.5)
-    ax.set_title(f"Success rate, Wilson 95% intervals (n = {'/'.join(map(str, sorted(n)))} per variant)")
+    ax.set_title(f"Success rate, {interval_name(report)} (n = {'/'.join(map(str, sorted(n)))} per variant)")
     save(fig, out, "success_rate")
 
 
@@ -145,7 +179,7 @@ def success_rate(report, out):
     # The bars are per environment: the "all" rows are not plotted.
     ns = sorted({r["n"] for r in report["summary"] if r["scenario"] in scenarios})
     n = "/".join(str(k) for k in ns) if ns else "0"
-    ax.set_title(f"Success rate, Wilson 95% intervals (n = {n} per bar)")
+    ax.set_title(f"Success rate, {interval_name(report)} (n = {n} per bar)")
     ax.legend(ncol=len(planners), loc="lower left", frameon=False,
               bbox_to_anchor=(0, 1.08))
     save(fig, out, "success_rate")
@@ -282,6 +316,8 @@ def main():
     os.makedirs(out, exist_ok=True)
     style()
     success_rate(report, out)
+    if repeats(report) > 1:
+        sensitivity(report, out)
     compute_time(report, out)
     scenarios = order(report, "scenarios")
     for s in args.tasks.split(","):
