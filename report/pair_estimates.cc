@@ -179,14 +179,19 @@ double SignFlipPermutationP(const std::vector<double>& differences,
     }
     return static_cast<double>(hits) / patterns;
   }
+  // One random bit a sign, 64 from each draw of the stream.
   Rng rng(seed);
   int hits = 0;
   for (int k = 0; k < draws; ++k) {
-    std::vector<bool> signs(d.size());
+    uint64_t bits = 0;
+    double sum = 0.0;
     for (size_t i = 0; i < d.size(); ++i) {
-      signs[i] = rng.Bernoulli(0.5);
+      if (i % 64 == 0) {
+        bits = rng.NextU64();
+      }
+      sum += (bits >> (i % 64)) & 1u ? d[i] : -d[i];
     }
-    hits += extreme([&signs](size_t i) { return signs[i]; });
+    hits += std::abs(sum) >= observed;
   }
   return (1.0 + hits) / (1.0 + draws);
 }

@@ -48,6 +48,6 @@ std::map<std::string, double> PairSuccessProbabilities(
 // sign pattern up to 16 non-zero differences, else `draws` random patterns
 // from `seed` (p = (1 + hits) / (1 + draws)). 1 when every difference is 0.
 double SignFlipPermutationP(const std::vector<double>& differences,
-                            uint64_t seed, int draws = 20000);
+                            uint64_t seed, int draws = 10000);
 
 }  // namespace povbench

@@ -78,9 +78,26 @@ TEST(SignFlipPermutation, MonteCarloBeyondSixteenMatchesTheExactTail) {
   // 20 equal positive differences: exact p = 2 / 2^20, so every random
   // pattern but the all-positive and all-negative ones is less extreme.
   const std::vector<double> d(20, 0.25);
-  const double p = SignFlipPermutationP(d, 5, 20000);
-  EXPECT_LT(p, 5.0 / 20001.0);
-  EXPECT_GE(p, 1.0 / 20001.0);
+  const double p = SignFlipPermutationP(d, 5, 10000);
+  EXPECT_LT(p, 5.0 / 10001.0);
+  EXPECT_GE(p, 1.0 / 10001.0);
+  // Half positive, half negative: the observed mean is 0, every pattern is
+  // as extreme, so p is 1 (up to the +1 of the estimator).
+  std::vector<double> balanced(20, 0.25);
+  for (size_t i = 0; i < 10; ++i) {
+    balanced[i] = -0.25;
+  }
+  EXPECT_DOUBLE_EQ(SignFlipPermutationP(balanced, 5, 10000), 1.0);
+  // 14 of 20 equal differences positive: a pattern is as extreme exactly
+  // when at least 14 or at most 6 signs are positive, P = 2 P(Bin(20, 1/2)
+  // >= 14) = 2 * 60460 / 2^20 = 0.1153 (the C(20, k) for k = 14..20 sum to
+  // 60460); the estimate is within four binomial sd of 10000 draws.
+  std::vector<double> skewed(20, 0.25);
+  for (size_t i = 0; i < 6; ++i) {
+    skewed[i] = -0.25;
+  }
+  EXPECT_NEAR(SignFlipPermutationP(skewed, 11, 10000), 2.0 * 60460 / 1048576,
+              0.0128);
 }
 
 }  // namespace
