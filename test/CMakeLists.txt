@@ -87,4 +87,11 @@ if(POVBENCH_BUILD_TESTS)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/formats/check_schemas.py
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(FormatSchemas PROPERTIES TIMEOUT 120)
+  # The CI gate on repeats over 3 perturbation seeds (about 4 minutes):
+  # reruns of the same code pass, a 10-point regression fails. The 20-seed
+  # version is scripts/check-gate-flakes, run outside CI.
+  add_test(NAME GateNeitherFlapsNorMissesOverThreeSeeds
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-gate-flakes --seeds 3 --jobs 2)
+  set_tests_properties(GateNeitherFlapsNorMissesOverThreeSeeds
+    PROPERTIES TIMEOUT 900)
 endif()
