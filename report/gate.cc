@@ -118,9 +118,11 @@ std::map<std::string, double> PairMeans(const Report& report,
   return out;
 }
 
-// With repeats, whether a row's change is beyond noise: the paired
-// sign-flip test on per-pair means (current - baseline) over the pairs both
-// have; `worse` when their mean moved the way the metric calls worse.
+// With repeats, whether a row's change is beyond noise: the one-sided paired
+// sign-flip test on per-pair means (current - baseline, signed so that
+// worse is negative) over the pairs both have, for the alternative that
+// the row got worse (a gate looks for regressions only); `worse` when
+// their mean moved that way.
 struct PairChange {
   double p = 1.0;
   bool worse = false;
@@ -129,20 +131,22 @@ PairChange PairLevelChange(const Report& baseline, const Report& current,
                            const SummaryRow& row, const MetricDef* m) {
   const auto was = PairMeans(baseline, row.scenario, row.planner, m);
   const auto now = PairMeans(current, row.scenario, row.planner, m);
+  const double sign = m == nullptr || m->better == Better::kHigher ? 1.0 : -1.0;
   std::vector<double> differences;
   double sum = 0.0;
   for (const auto& [key, value] : now) {
     if (const auto it = was.find(key); it != was.end()) {
-      differences.push_back(value - it->second);
+      differences.push_back(sign * (value - it->second));
       sum += differences.back();
     }
   }
-  const bool higher_is_better = m == nullptr || m->better == Better::kHigher;
   PairChange c;
-  c.worse = higher_is_better ? sum < 0.0 : sum > 0.0;
+  c.worse = sum < 0.0;
   c.p = SignFlipPermutationP(
-      differences, HashString(row.scenario + "\x1f" + row.planner + "\x1f" +
-                              (m ? std::string(m->key) : "success")));
+      differences,
+      HashString(row.scenario + "\x1f" + row.planner + "\x1f" +
+                 (m ? std::string(m->key) : "success")),
+      10000, Tail::kBelow);
   return c;
 }
 

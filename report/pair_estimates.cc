@@ -148,7 +148,7 @@ std::map<std::string, double> PairSuccessProbabilities(
 }
 
 double SignFlipPermutationP(const std::vector<double>& differences,
-                            uint64_t seed, int draws) {
+                            uint64_t seed, int draws, Tail tail) {
   std::vector<double> d;
   for (double x : differences) {
     if (std::abs(x) > 1e-12) {
@@ -162,13 +162,18 @@ double SignFlipPermutationP(const std::vector<double>& differences,
   for (double x : d) {
     observed += x;
   }
-  observed = std::abs(observed) - 1e-9;  // Ties count as at least as extreme.
+  // A sum at least as extreme as the observed one (ties count).
+  const bool below = tail == Tail::kBelow;
+  const double bound = below ? observed + 1e-9 : std::abs(observed) - 1e-9;
+  auto as_extreme = [&](double sum) {
+    return below ? sum <= bound : std::abs(sum) >= bound;
+  };
   auto extreme = [&](auto sign_of) {
     double s = 0.0;
     for (size_t i = 0; i < d.size(); ++i) {
       s += sign_of(i) ? d[i] : -d[i];
     }
-    return std::abs(s) >= observed;
+    return as_extreme(s);
   };
   constexpr size_t kExactUpTo = 16;
   if (d.size() <= kExactUpTo) {
@@ -191,7 +196,7 @@ double SignFlipPermutationP(const std::vector<double>& differences,
       }
       sum += (bits >> (i % 64)) & 1u ? d[i] : -d[i];
     }
-    hits += std::abs(sum) >= observed;
+    hits += as_extreme(sum);
   }
   return (1.0 + hits) / (1.0 + draws);
 }

@@ -43,11 +43,16 @@ int MostTrialsPerPair(const std::vector<const EpisodeResult*>& episodes);
 std::map<std::string, double> PairSuccessProbabilities(
     const std::vector<const EpisodeResult*>& episodes);
 
-// A paired sign-flip permutation test on per-pair differences: two-sided
-// p of |mean| at least the observed under random signs; exact over every
-// sign pattern up to 16 non-zero differences, else `draws` random patterns
-// from `seed` (p = (1 + hits) / (1 + draws)). 1 when every difference is 0.
+// A paired sign-flip permutation test on per-pair differences: the share
+// of random sign patterns whose sum is at least as extreme as the
+// observed one, two-sided (|sum| at least as large) or kBelow (sum at
+// most as large: the alternative that the differences are negative);
+// exact over every pattern up to 16 non-zero differences, else `draws`
+// random patterns from `seed` (p = (1 + hits) / (1 + draws)). 1 when every
+// difference is 0.
+enum class Tail { kTwoSided, kBelow };
 double SignFlipPermutationP(const std::vector<double>& differences,
-                            uint64_t seed, int draws = 10000);
+                            uint64_t seed, int draws = 10000,
+                            Tail tail = Tail::kTwoSided);
 
 }  // namespace povbench

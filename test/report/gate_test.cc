@@ -161,20 +161,21 @@ Report WithRepeats(const std::vector<int>& successes, int trials) {
 TEST(Gate, WithRepeatsADropMustBeSignificantOnThePairs) {
   // Four pairs of 5 trials; two sensitive pairs lose 2 and 3 trials under
   // another seed: 0.75 -> 0.50 is beyond the 0.10 limit, but two pairs
-  // cannot make a significant sign-flip test (p = 0.5), so it passes.
+  // cannot make a significant sign-flip test (one-sided: 1 of 4 patterns
+  // is as low, p = 0.25), so it passes.
   const Report base = WithRepeats({5, 5, 3, 2}, 5);
   const Report noisy = WithRepeats({5, 5, 1, 0}, 5);
   const GateResult g = Gate(base, noisy, GateRules{}, "r.json");
   EXPECT_TRUE(g.passed) << FormatGate(g);
   EXPECT_THAT(FormatGate(g), HasSubstr("success rate (pairs)"));
-  EXPECT_THAT(FormatGate(g), HasSubstr("pairs p = 0.500"));
+  EXPECT_THAT(FormatGate(g), HasSubstr("pairs p = 0.250"));
   // Ten pairs each losing 2 of 5 trials: 0.80 -> 0.40, and all ten pairs
-  // worse: exact p = 2 / 2^10 = 0.002, so it fails.
+  // worse: exact one-sided p = 1 / 2^10 = 0.001, so it fails.
   const Report wide = WithRepeats(std::vector<int>(10, 4), 5);
   const Report regressed = WithRepeats(std::vector<int>(10, 2), 5);
   const GateResult r = Gate(wide, regressed, GateRules{}, "r.json");
   EXPECT_FALSE(r.passed);
-  EXPECT_THAT(FormatGate(r), HasSubstr("pairs p = 0.002"));
+  EXPECT_THAT(FormatGate(r), HasSubstr("pairs p = 0.001"));
 }
 
 TEST(Gate, PairedDropByMcNemarAndRulesOff) {

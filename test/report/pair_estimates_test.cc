@@ -74,6 +74,18 @@ TEST(SignFlipPermutation, ExactByHand) {
   EXPECT_DOUBLE_EQ(SignFlipPermutationP({3, 1}, 0), 0.5);
 }
 
+// One-sided, below: the share of the 2^n patterns whose sum is at most the
+// observed one.
+TEST(SignFlipPermutation, OneSidedBelowByHand) {
+  // {-1, -1, -1}: only the all-negative pattern of 8 is as low.
+  EXPECT_DOUBLE_EQ(SignFlipPermutationP({-1, -1, -1}, 0, 0, Tail::kBelow),
+                   1.0 / 8.0);
+  // Positive differences: every pattern is as low or lower.
+  EXPECT_DOUBLE_EQ(SignFlipPermutationP({1, 1, 1}, 0, 0, Tail::kBelow), 1.0);
+  // {-3, 1}: sums -2 (observed), -4, 4, 2: two of four are <= -2.
+  EXPECT_DOUBLE_EQ(SignFlipPermutationP({-3, 1}, 0, 0, Tail::kBelow), 0.5);
+}
+
 TEST(SignFlipPermutation, MonteCarloBeyondSixteenMatchesTheExactTail) {
   // 20 equal positive differences: exact p = 2 / 2^20, so every random
   // pattern but the all-positive and all-negative ones is less extreme.
