@@ -187,6 +187,34 @@ double MachineSpeedMs(const Report& report) {
                                                        : 0.0;
 }
 
+// The metric checks that apply to a row: SPL, collisions and the rules
+// file's `metrics`, each switched on and present in both rows.
+struct MetricLimit {
+  const MetricDef* metric;
+  std::string rule;
+  double limit;
+};
+std::vector<MetricLimit> MetricLimits(const GateRules& rules,
+                                      const SummaryRow& was,
+                                      const SummaryRow& now) {
+  std::vector<std::pair<std::string, double>> limits = {
+      {"spl", rules.spl_drop}, {"collisions", rules.collisions_increase}};
+  limits.insert(limits.end(), rules.metric_limits.begin(),
+                rules.metric_limits.end());
+  std::vector<MetricLimit> out;
+  for (const auto& [key, limit] : limits) {
+    const MetricDef* m = FindMetric(key);
+    if (limit >= 0.0 && m != nullptr && was.HasMetric(key) &&
+        now.HasMetric(key)) {
+      // The two rules older rules files name keep their names.
+      out.push_back(
+          {m, key == "spl" ? "SPL" : (key == "collisions" ? "collisions" : key),
+           limit});
+    }
+  }
+  return out;
+}
+
 // Compute p95 against the baseline's, with the machines' speed ratio.
 GateCheck CheckCompute(const SummaryRow& was, const SummaryRow& now,
                        const GateRules& rules, double machine_scale) {
@@ -230,18 +258,8 @@ std::vector<GateCheck> CheckRowOfRepeats(
                 ">= " + Fixed(floor, 3), now.success_rate >= floor - 1e-12},
                nullptr);
   }
-  std::vector<std::pair<std::string, double>> limits = {
-      {"spl", rules.spl_drop}, {"collisions", rules.collisions_increase}};
-  limits.insert(limits.end(), rules.metric_limits.begin(),
-                rules.metric_limits.end());
-  for (const auto& [key, limit] : limits) {
-    const MetricDef* m = FindMetric(key);
-    if (limit >= 0.0 && m != nullptr && was.HasMetric(key) &&
-        now.HasMetric(key)) {
-      const std::string rule =
-          key == "spl" ? "SPL" : (key == "collisions" ? "collisions" : key);
-      pair_level(CheckMetric(*m, rule, limit, was, now), m);
-    }
+  for (const MetricLimit& l : MetricLimits(rules, was, now)) {
+    pair_level(CheckMetric(*l.metric, l.rule, l.limit, was, now), l.metric);
   }
   if (rules.compute_p95_ratio >= 0.0) {
     checks.push_back(CheckCompute(was, now, rules, machine_scale));
@@ -279,19 +297,8 @@ std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
               " gained, p = " + Fixed(p, 3),
           "not p < " + Fixed(rules.mcnemar_alpha, 3), !significant_drop);
   }
-  std::vector<std::pair<std::string, double>> limits = {
-      {"spl", rules.spl_drop}, {"collisions", rules.collisions_increase}};
-  limits.insert(limits.end(), rules.metric_limits.begin(),
-                rules.metric_limits.end());
-  for (const auto& [key, limit] : limits) {
-    const MetricDef* m = FindMetric(key);
-    if (limit >= 0.0 && m != nullptr && was.HasMetric(key) &&
-        now.HasMetric(key)) {
-      // The two rules older rules files name keep their names.
-      const std::string rule =
-          key == "spl" ? "SPL" : (key == "collisions" ? "collisions" : key);
-      checks.push_back(CheckMetric(*m, rule, limit, was, now));
-    }
+  for (const MetricLimit& l : MetricLimits(rules, was, now)) {
+    checks.push_back(CheckMetric(*l.metric, l.rule, l.limit, was, now));
   }
   if (rules.compute_p95_ratio >= 0.0) {
     checks.push_back(CheckCompute(was, now, rules, machine_scale));

@@ -80,28 +80,6 @@ struct Trials {
 // A group's trials by planner, then by pair key.
 using TrialsByPlanner = std::map<std::string, std::map<std::string, Trials>>;
 
-// First-seen order of names, seeded from context.order when present (as
-// the summary orders its rows).
-std::vector<std::string> Order(const Report& report, const char* field,
-                               const std::string EpisodeResult::*member) {
-  std::vector<std::string> order;
-  std::set<std::string> seen;
-  const nlohmann::json& context = report.context;
-  if (context.contains("order") && context["order"].contains(field)) {
-    for (const auto& name : context["order"][field]) {
-      if (name.is_string() && seen.insert(name.get<std::string>()).second) {
-        order.push_back(name.get<std::string>());
-      }
-    }
-  }
-  for (const EpisodeResult& e : report.episodes) {
-    if (seen.insert(e.*member).second) {
-      order.push_back(e.*member);
-    }
-  }
-  return order;
-}
-
 // Every episode of a (scenario, pair, planner) is one trial of that pair.
 std::map<std::string, TrialsByPlanner> CountTrials(const Report& report) {
   std::map<std::string, TrialsByPlanner> by;  // Scenario or "all".
@@ -193,9 +171,9 @@ PowerRow Compare(const std::string& group, const std::string& a,
 std::vector<PowerRow> PowerAnalysis(const Report& report,
                                     const PowerOptions& options) {
   std::vector<std::string> groups =
-      Order(report, "scenarios", &EpisodeResult::scenario);
+      ReportOrder(report, "scenarios", &EpisodeResult::scenario);
   const std::vector<std::string> planners =
-      Order(report, "planners", &EpisodeResult::planner);
+      ReportOrder(report, "planners", &EpisodeResult::planner);
   if (groups.size() > 1) {
     groups.push_back("all");
   }

@@ -106,6 +106,12 @@ void ExpectSameRun(const Report& report, const std::string& fingerprint,
 // and the paired tests.
 void Summarize(Report* report);
 
+// Scenario or planner names (`field` "scenarios" or "planners" of
+// context.order, `member` the episode's) in first-seen order, seeded from
+// context.order when present.
+std::vector<std::string> ReportOrder(const Report& report, const char* field,
+                                     const std::string EpisodeResult::*member);
+
 nlohmann::json ToJson(const Report& report);
 // Throws InputError naming `file` when the document is not a valid
 // povbench.report/1 (another schema, a malformed episode).

@@ -15,27 +15,6 @@ namespace povbench {
 
 namespace {
 
-// First-seen order of names, seeded from context.order when present.
-std::vector<std::string> Order(const Report& report, const char* field,
-                               const std::string EpisodeResult::*member) {
-  std::vector<std::string> order;
-  std::set<std::string> seen;
-  if (report.context.contains("order") &&
-      report.context["order"].contains(field)) {
-    for (const auto& name : report.context["order"][field]) {
-      if (name.is_string() && seen.insert(name.get<std::string>()).second) {
-        order.push_back(name.get<std::string>());
-      }
-    }
-  }
-  for (const EpisodeResult& e : report.episodes) {
-    if (seen.insert(e.*member).second) {
-      order.push_back(e.*member);
-    }
-  }
-  return order;
-}
-
 double Mean(const std::vector<double>& v) {
   if (v.empty()) {
     return 0.0;
@@ -294,11 +273,31 @@ void SummarizeGroup(const std::string& group,
 
 }  // namespace
 
+std::vector<std::string> ReportOrder(const Report& report, const char* field,
+                                     const std::string EpisodeResult::*member) {
+  std::vector<std::string> order;
+  std::set<std::string> seen;
+  if (report.context.contains("order") &&
+      report.context["order"].contains(field)) {
+    for (const auto& name : report.context["order"][field]) {
+      if (name.is_string() && seen.insert(name.get<std::string>()).second) {
+        order.push_back(name.get<std::string>());
+      }
+    }
+  }
+  for (const EpisodeResult& e : report.episodes) {
+    if (seen.insert(e.*member).second) {
+      order.push_back(e.*member);
+    }
+  }
+  return order;
+}
+
 void Summarize(Report* report) {
   const std::vector<std::string> scenarios =
-      Order(*report, "scenarios", &EpisodeResult::scenario);
+      ReportOrder(*report, "scenarios", &EpisodeResult::scenario);
   const std::vector<std::string> planners =
-      Order(*report, "planners", &EpisodeResult::planner);
+      ReportOrder(*report, "planners", &EpisodeResult::planner);
   SortEpisodes(scenarios, planners, report);
   std::map<std::string, ByPlanner> by;  // Scenario or "all".
   for (const EpisodeResult& e : report->episodes) {
