@@ -66,6 +66,7 @@ add_subdirectory(report)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(python)
 # `cmake --install build --prefix P`: the povbench binary and the plugin
 # package (find_package(povbench) -> povbench::plugin_abi).
 include(cmake/Install.cmake)

@@ -4,6 +4,7 @@
 # callback; knows nothing of the command line.
 add_library(povbench_engine
   episode.cc
+  episode_stepper.cc
   episode_meter.cc
   journal.cc
   machine_speed.cc

@@ -87,6 +87,16 @@ if(POVBENCH_BUILD_TESTS)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/formats/check_schemas.py
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(FormatSchemas PROPERTIES TIMEOUT 120)
+  # The Python module (python/, docs/python.md) under Debian's interpreter:
+  # Python planners against the C++ plugin, observation views, errors,
+  # reports as DataFrames, Env and VectorEnv (test/python/).
+  if(POVBENCH_PYTHON_MODULE)
+    add_test(NAME PovbenchPython
+      COMMAND /usr/bin/python3 -m unittest -v test_povbench
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(PovbenchPython PROPERTIES TIMEOUT 180
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/examples/python;POVBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};POVBENCH_BUILD_DIR=${CMAKE_BINARY_DIR}")
+  endif()
   # The CI gate on repeats over 3 perturbation seeds (about 4 minutes):
   # reruns of the same code pass, a 10-point regression fails. The 20-seed
   # version is scripts/check-gate-flakes, run outside CI.

@@ -1,0 +1,45 @@
+# The povbench Python module (docs/python.md): the compiled core _povbench
+# (pybind11, Debian's pybind11-dev, for Debian's /usr/bin/python3) and the
+# package around it, both laid out in build/python/povbench so that
+# PYTHONPATH=build/python imports povbench straight after scripts/build.
+# Off, with a note, when pybind11 or Python's headers are missing.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+  "The interpreter the povbench module is built for")
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG)
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "povbench: no Python module (needs python3-dev and "
+                 "pybind11-dev; scripts/setup installs them)")
+  return()
+endif()
+
+set(POVBENCH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/povbench)
+pybind11_add_module(povbench_python MODULE NO_EXTRAS
+  module.cc
+  bind_env.cc
+  bind_run.cc
+  env_core.cc
+  py_observation.cc
+  python_planner.cc
+  vector_env.cc)
+target_include_directories(povbench_python PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(povbench_python PRIVATE povbench_app)
+set_target_properties(povbench_python PROPERTIES
+  OUTPUT_NAME _povbench
+  LIBRARY_OUTPUT_DIRECTORY ${POVBENCH_PYTHON_DIR})
+
+# The pure-Python half, copied beside the compiled one at every build.
+file(GLOB POVBENCH_PYTHON_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/povbench/*.py)
+foreach(source ${POVBENCH_PYTHON_SOURCES})
+  get_filename_component(name ${source} NAME)
+  list(APPEND POVBENCH_PYTHON_COPIES ${POVBENCH_PYTHON_DIR}/${name})
+  add_custom_command(OUTPUT ${POVBENCH_PYTHON_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source}
+            ${POVBENCH_PYTHON_DIR}/${name}
+    DEPENDS ${source})
+endforeach()
+add_custom_target(povbench_python_package ALL
+  DEPENDS ${POVBENCH_PYTHON_COPIES})
+add_dependencies(povbench_python povbench_python_package)
+set(POVBENCH_PYTHON_MODULE ON PARENT_SCOPE)

@@ -1,0 +1,365 @@
+"""Tests of the povbench Python module (docs/python.md), run by ctest as
+PovbenchPython with Debian's /usr/bin/python3 and PYTHONPATH set to the
+build's python/ and examples/python/. Arguments: SOURCE_DIR BINARY_DIR."""
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+import goal_seeker
+import povbench
+
+SOURCE = os.environ.get("POVBENCH_SOURCE_DIR", os.getcwd())
+BUILD = os.environ.get("POVBENCH_BUILD_DIR", os.path.join(SOURCE, "build"))
+SMALL = os.path.join(SOURCE, "test/python/data/small.json")
+ENV1 = os.path.join(SOURCE, "scenarios/env1.json")
+PLUGIN = os.path.join(BUILD, "libpovbench_goal_seeker.so")
+POVBENCH = os.path.join(BUILD, "povbench")
+
+# What must agree between two runs of the same episodes (compute times
+# depend on the machine).
+KEYS = ("scenario", "pair", "repeat", "outcome", "reason", "time_s",
+        "path_length_m", "spl", "final_distance_m", "actions", "collisions")
+
+
+def outcomes(report, planner):
+    return [{k: e.get(k) for k in KEYS if k != "planner"}
+            for e in report.episodes if e["planner"] == planner]
+
+
+class Raising(povbench.Planner):
+    """Drives ahead and raises at its fourth call."""
+    name = "py-raising"
+
+    def reset(self, context):
+        self.calls = 0
+
+    def act(self, obs):
+        self.calls += 1
+        if self.calls == 4:
+            raise ValueError("boom at call 4")
+        return (0.2, 0.0)
+
+
+class Recorder(povbench.Planner):
+    """Keeps copies of its first observation's images and the views."""
+    name = "py-recorder"
+    seen = []
+
+    def needs(self):
+        return ("mask", "depth", "labels")
+
+    def act(self, obs):
+        if not Recorder.seen:
+            Recorder.seen.append({
+                "mask": obs.mask.copy(), "depth": obs.depth.copy(),
+                "labels": obs.labels.copy(), "writeable": obs.mask.flags.writeable,
+                "owns": obs.mask.flags.owndata, "view": obs,
+                "goal": obs.goal, "camera": (obs.camera.width, obs.camera.height)})
+        raise RuntimeError("enough")
+
+
+class TmpDir(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="povbench-py-")
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def out(self, name):
+        return os.path.join(self.dir, name)
+
+
+class GoalSeekerTest(TmpDir):
+    def test_python_goal_seeker_ends_as_the_cpp_plugin_on_every_pair(self):
+        report = povbench.run(SMALL, out=self.out("r.json"), jobs=2,
+                              python=[goal_seeker.GoalSeeker],
+                              plugins=[PLUGIN],
+                              planners=["py-goal-seeker", "goal-seeker"])
+        py, cpp = outcomes(report, "py-goal-seeker"), outcomes(report,
+                                                              "goal-seeker")
+        self.assertEqual(len(py), 6)
+        self.assertEqual(py, cpp)
+        # Not all of one kind, so the comparison says something.
+        self.assertGreater(len({e["outcome"] for e in py}), 1)
+
+    def test_jobs_do_not_change_python_results(self):
+        one = povbench.run(SMALL, out=self.out("1.json"), jobs=1, pairs=3,
+                           python=[goal_seeker.GoalSeeker],
+                           planners=["py-goal-seeker"])
+        two = povbench.run(SMALL, out=self.out("2.json"), jobs=2, pairs=3,
+                           python=[goal_seeker.GoalSeeker],
+                           planners=["py-goal-seeker"])
+        self.assertEqual(outcomes(one, "py-goal-seeker"),
+                         outcomes(two, "py-goal-seeker"))
+
+    def test_python_planner_is_listed_with_its_parameters(self):
+        listed = {p["type"]: p for p in povbench.planners(
+            python=[goal_seeker.GoalSeeker])}
+        self.assertIn("povnav", listed)
+        seeker = listed["py-goal-seeker"]
+        self.assertEqual(seeker["origin"], "python:goal_seeker:GoalSeeker")
+        self.assertEqual([p["name"] for p in seeker["params"]],
+                         ["gain", "speed"])
+
+
+class PlannerErrorTest(TmpDir):
+    def test_an_exception_in_act_ends_the_episode_and_the_run_goes_on(self):
+        report = povbench.run(SMALL, out=self.out("r.json"), pairs=2,
+                              python=[Raising, goal_seeker.GoalSeeker],
+                              planners=["py-raising", "py-goal-seeker"])
+        raising = [e for e in report.episodes if e["planner"] == "py-raising"]
+        self.assertEqual(len(raising), 2)
+        for e in raising:
+            self.assertEqual(e["outcome"], "planner_error")
+            self.assertEqual(e["reason"],
+                             "the planner threw: ValueError: boom at call 4")
+            self.assertEqual(e["actions"], 3)  # The fourth call threw.
+        seeker = [e for e in report.episodes
+                  if e["planner"] == "py-goal-seeker"]
+        self.assertEqual(len(seeker), 2)
+        self.assertTrue(all(e["outcome"] != "planner_error" for e in seeker))
+        # The report on disk is whole.
+        self.assertEqual(len(povbench.load_report(self.out("r.json")).episodes),
+                         4)
+
+
+class ObservationTest(TmpDir):
+    def test_views_equal_the_cli_camera_images_pixel_for_pixel(self):
+        Recorder.seen.clear()
+        episode = povbench.run_episode(ENV1, "py-recorder", pair=2,
+                                       python=[Recorder])
+        self.assertEqual(episode["outcome"], "planner_error")
+        seen = Recorder.seen[0]
+        view_dir = self.out("view")
+        subprocess.run([POVBENCH, "view", ENV1, "--pair", "2", "--out",
+                        view_dir], check=True, capture_output=True)
+        from PIL import Image
+        mask = np.array(Image.open(os.path.join(view_dir, "mask.png")))
+        depth_mm = np.array(Image.open(os.path.join(view_dir, "depth.png")))
+        self.assertEqual(seen["camera"], (640, 480))
+        self.assertEqual(seen["mask"].shape, (480, 640))
+        self.assertEqual(seen["mask"].dtype, np.uint8)
+        np.testing.assert_array_equal(seen["mask"], mask)
+        self.assertEqual(seen["depth"].dtype, np.float32)
+        # depth.png holds millimetres, rounded as OpenCV rounds.
+        expected = np.clip(np.rint(seen["depth"].astype(np.float64) * 1000),
+                           0, 65535).astype(np.uint16)
+        np.testing.assert_array_equal(expected, depth_mm.astype(np.uint16))
+        # env1's only navigable class is grass (1): the mask is its labels.
+        np.testing.assert_array_equal(seen["mask"] == 255,
+                                      seen["labels"] == 1)
+        # Views, not copies, read-only, and dead after act().
+        self.assertFalse(seen["writeable"])
+        self.assertFalse(seen["owns"])
+        with self.assertRaises(RuntimeError):
+            seen["view"].mask
+
+    def test_goal_is_in_the_body_frame(self):
+        Recorder.seen.clear()
+        povbench.run_episode(SMALL, "py-recorder", pair=1, python=[Recorder])
+        env = povbench.Env(SMALL, pair=1)
+        obs, _ = env.reset()
+        goal = Recorder.seen[0]["goal"]
+        np.testing.assert_array_equal(obs["goal"], goal)
+        # Perfect odometry: the body-frame distance is the true one.
+        self.assertAlmostEqual(math.hypot(*goal), env._core.goal_distance,
+                               places=9)
+
+
+class EnvTest(unittest.TestCase):
+    def test_an_env_episode_driven_by_the_goal_seeker_equals_the_harness(self):
+        for pair in (0, 1, 5):
+            harness = povbench.run_episode(SMALL, "py-goal-seeker", pair=pair,
+                                           python=[goal_seeker.GoalSeeker])
+            env = povbench.Env(SMALL, pair=pair)
+            obs, info = env.reset()
+            robot = env.robot
+            done = False
+            while not done:
+                action = goal_seeker.decide(
+                    obs["mask"], obs["goal"], env.goal_tolerance,
+                    robot.v_max, robot.omega_max)
+                obs, reward, terminated, truncated, info = env.step(action)
+                done = terminated or truncated
+            episode = info["episode"]
+            for key in KEYS:
+                if key != "scenario":
+                    self.assertEqual(episode[key], harness[key], key)
+
+    def test_spaces_follow_the_gymnasium_contract(self):
+        with open(SMALL) as f:
+            doc = json.load(f)
+        env = povbench.Env(SMALL, pair=0, sensors=("mask", "depth"))
+        act = env.action_space
+        self.assertEqual(act.shape, (2,))
+        self.assertEqual(act.dtype, np.float64)
+        # The robot's defaults (docs/formats.md): v_max 1, omega_max 1.5.
+        np.testing.assert_allclose(act.low, [-1.0, -1.5])
+        np.testing.assert_allclose(act.high, [1.0, 1.5])
+        h, w = doc["camera"]["height"], doc["camera"]["width"]
+        self.assertEqual(env.observation_space["mask"].shape, (h, w))
+        self.assertEqual(env.observation_space["depth"].dtype, np.float32)
+        result = env.reset(seed=7)
+        self.assertIsInstance(result, tuple)
+        obs, info = result
+        self.assertIsInstance(info, dict)
+        self.assertTrue(env.observation_space.contains(obs))
+        self.assertEqual(set(obs), {"mask", "depth", "goal", "velocity",
+                                    "time"})
+        act.seed(3)
+        step = env.step(act.sample())
+        self.assertEqual(len(step), 5)
+        obs, reward, terminated, truncated, info = step
+        self.assertIsInstance(reward, float)
+        self.assertIsInstance(terminated, bool)
+        self.assertIsInstance(truncated, bool)
+        self.assertTrue(env.observation_space.contains(obs))
+        self.assertAlmostEqual(obs["time"], 0.1)  # One control tick.
+        frame = env.render()
+        self.assertEqual(frame.ndim, 3)
+        self.assertEqual(frame.shape[2], 3)
+        self.assertEqual(frame.dtype, np.uint8)
+
+    def test_default_reward_is_progress_and_a_collision_penalty(self):
+        env = povbench.Env(SMALL, pair=1)
+        env.reset()
+        before = env._core.goal_distance
+        _, reward, _, _, info = env.step((1.0, 0.0))
+        self.assertAlmostEqual(reward, before - env._core.goal_distance)
+        self.assertAlmostEqual(
+            povbench.default_reward({"progress_m": 0.1,
+                                     "outcome": "collision"}), 0.1 - 10.0)
+        custom = povbench.Env(SMALL, pair=1, reward=lambda i: 42.0)
+        custom.reset()
+        self.assertEqual(custom.step((0.0, 0.0))[1], 42.0)
+
+    def test_an_action_beyond_the_limits_ends_as_planner_error(self):
+        env = povbench.Env(SMALL, pair=1)
+        env.reset()
+        _, _, terminated, _, info = env.step((5.0, 0.0))
+        self.assertTrue(terminated)
+        self.assertEqual(info["outcome"], "planner_error")
+
+
+class VectorEnvTest(unittest.TestCase):
+    def test_batches_reset_finished_envs_and_repeat_with_the_seed(self):
+        a = povbench.VectorEnv(SMALL, 3, seed=5, jobs=2)
+        b = povbench.VectorEnv(SMALL, 3, seed=5, jobs=1)
+        obs_a, _ = a.reset()
+        obs_b, _ = b.reset()
+        self.assertEqual(obs_a["mask"].shape, (3, 120, 160))
+        self.assertEqual(obs_a["goal"].shape, (3, 2))
+        np.testing.assert_array_equal(obs_a["mask"], obs_b["mask"])
+        # Full speed ahead: somebody collides or arrives soon.
+        actions = np.tile([1.0, 0.0], (3, 1))
+        ended = None
+        for _ in range(400):
+            obs_a, r_a, term, trunc, info = a.step(actions)
+            obs_b, r_b, _, _, _ = b.step(actions)
+            np.testing.assert_array_equal(r_a, r_b)
+            np.testing.assert_array_equal(obs_a["mask"], obs_b["mask"])
+            if term.any() or trunc.any():
+                ended = int(np.flatnonzero(term | trunc)[0])
+                break
+        self.assertIsNotNone(ended)
+        self.assertIsNotNone(info["final"][ended])
+        self.assertIn(info["outcome"][ended],
+                      ("collision", "success", "stuck"))
+        # Reset at once: its observation is the new episode's first.
+        self.assertEqual(obs_a["time"][ended], 0.0)
+
+
+class InterruptTest(TmpDir):
+    def test_ctrl_c_leaves_a_valid_report_that_resume_completes(self):
+        out = self.out("r.json")
+        seen = []
+
+        def progress(p):
+            seen.append(p)
+            if p["done"] == 1 and not p["finished"]:
+                os.kill(os.getpid(), signal.SIGINT)
+
+        with self.assertRaises(KeyboardInterrupt):
+            povbench.run(SMALL, out=out, jobs=1, progress=progress,
+                         python=[goal_seeker.GoalSeeker],
+                         planners=["py-goal-seeker"])
+        partial = povbench.load_report(out)
+        self.assertGreaterEqual(len(partial.episodes), 1)
+        self.assertLess(len(partial.episodes), 6)
+        self.assertTrue(seen[-1]["interrupted"])
+        rest = povbench.run(SMALL, out=out, jobs=1, resume=True,
+                            python=[goal_seeker.GoalSeeker],
+                            planners=["py-goal-seeker"])
+        self.assertEqual(rest.skipped, len(partial.episodes))
+        self.assertEqual(len(rest.episodes), 6)
+
+
+class InputErrorTest(TmpDir):
+    def test_bad_input_raises_input_error_as_the_cli_reports_it(self):
+        with open(SMALL) as f:
+            doc = json.load(f)
+        doc["episodes"]["time_limit"] = -3
+        bad = self.out("bad.json")
+        with open(bad, "w") as f:
+            json.dump(doc, f)
+        cli = subprocess.run([POVBENCH, "run", bad, "--out",
+                              self.out("x.json")], capture_output=True,
+                             text=True)
+        self.assertEqual(cli.returncode, 2)
+        with self.assertRaises(povbench.InputError) as caught:
+            povbench.load_suite(bad)
+        error = caught.exception
+        self.assertIsInstance(error, ValueError)
+        self.assertEqual(error.file, bad)
+        self.assertEqual(error.place, "episodes.time_limit")
+        self.assertIn("-3", error.problem)
+        self.assertEqual(cli.stderr.strip(), "povbench: " + str(error))
+        self.assertTrue(str(error).endswith(error.problem))
+
+    def test_a_bad_report_raises_input_error(self):
+        path = self.out("r.json")
+        with open(path, "w") as f:
+            json.dump({"schema": "povbench.report/0"}, f)
+        with self.assertRaises(povbench.InputError) as caught:
+            povbench.load_report(path)
+        self.assertEqual(caught.exception.file, path)
+
+
+class ReportTest(TmpDir):
+    def test_frames_have_a_row_per_episode_and_typed_columns(self):
+        povbench.run(SMALL, out=self.out("r.json"), pairs=3,
+                     python=[goal_seeker.GoalSeeker],
+                     plugins=[PLUGIN], planners=["py-goal-seeker",
+                                                 "goal-seeker"])
+        report = povbench.load_report(self.out("r.json"))
+        with open(self.out("r.json")) as f:
+            raw = json.load(f)
+        episodes = report.episodes_frame()
+        self.assertEqual(len(episodes), len(raw["episodes"]))
+        self.assertEqual(len(episodes), 6)
+        self.assertEqual(str(episodes["pair"].dtype), "int64")
+        self.assertEqual(str(episodes["outcome"].dtype), "string")
+        self.assertEqual(str(episodes["time_s"].dtype), "float64")
+        self.assertEqual(list(episodes["time_s"]),
+                         [e["time_s"] for e in raw["episodes"]])
+        self.assertIn("compute_ms.p50", episodes.columns)
+        summary = report.summary_frame()
+        self.assertEqual(len(summary), len(raw["summary"]))
+        # One row per (scenario, planner), "all" pooled when there are
+        # several scenarios only.
+        self.assertEqual(sorted(summary["planner"]),
+                         ["goal-seeker", "py-goal-seeker"])
+        self.assertEqual(list(summary["n"]), [3, 3])
+
+
+if __name__ == "__main__":
+    unittest.main()
