@@ -10,6 +10,7 @@ add_library(povbench_app
   planners_command.cc
   plugins.cc
   power_command.cc
+  python_planners.cc
   progress.cc
   render_command.cc
   run_command.cc
@@ -19,7 +20,7 @@ add_library(povbench_app
   view_command.cc)
 target_include_directories(povbench_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_app PUBLIC povbench_engine povbench_render
-  povbench_report opencv_videoio)
+  povbench_report opencv_videoio ${CMAKE_DL_LIBS})
 
 add_executable(povbench main.cc)
 target_link_libraries(povbench PRIVATE povbench_app)

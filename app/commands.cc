@@ -29,7 +29,8 @@ const std::map<std::string, Command>& Commands() {
         "run FILE... [--out R.json] [--jobs N] [--planners a,b] [--pairs N]\n"
         "      [--repeats K] [--seed S] [--perturbation-seed P]\n"
         "      [--segmentation SPEC] [--shard i/N] [--resume]\n"
-        "      [--plugin lib.so] [--trajectories] [--quiet]\n"
+        "      [--plugin lib.so] [--python module:Class] [--trajectories]\n"
+        "      [--quiet]\n"
         "      run suites or scenarios (scenarios alone run every planner)"}},
       {"gate",
        {RunGateCommand,
@@ -45,7 +46,8 @@ const std::map<std::string, Command>& Commands() {
        {RunMergeCommand, "merge --out R.json A.json B.json...   join shards"}},
       {"planners",
        {RunPlannersCommand,
-        "planners [--plugin lib.so] [--json]   planners and their parameters"}},
+        "planners [--plugin lib.so] [--python module:Class] [--json]\n"
+        "      planners and their parameters"}},
       {"power",
        {RunPowerCommand,
         "power R.json [--effect D] [--alpha A] [--power P] [--format "

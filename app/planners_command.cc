@@ -7,8 +7,9 @@
 namespace povbench {
 
 int RunPlannersCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("planners", argv,
-                     {{"plugin", true, true}, {"json", false}});
+  const CliArgs args(
+      "planners", argv,
+      {{"plugin", true, true}, {"python", true, true}, {"json", false}});
   const PlannerRegistry registry = RegistryWithPlugins(args);
   if (args.Has("json")) {
     nlohmann::json out = nlohmann::json::array();

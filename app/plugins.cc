@@ -1,12 +1,24 @@
 #include "app/plugins.h"
 
+#include <algorithm>
+
+#include "app/python_planners.h"
+
 namespace povbench {
 
-PlannerRegistry RegistryWithPlugins(const CliArgs& args) {
+PlannerRegistry RegistryWithPlugins(const CliArgs& args,
+                                    const std::vector<std::string>& files) {
   PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   for (const std::string& plugin : args.Values("plugin")) {
     registry.LoadPlugin(plugin);
   }
+  std::vector<std::string> python = args.Values("python");
+  for (const std::string& spec : PythonSpecsOfSuites(files)) {
+    if (std::find(python.begin(), python.end(), spec) == python.end()) {
+      python.push_back(spec);
+    }
+  }
+  AddPythonPlanners(python, &registry);
   return registry;
 }
 

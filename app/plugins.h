@@ -1,11 +1,17 @@
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "app/cli_args.h"
 #include "planners/registry/registry.h"
 
 namespace povbench {
 
-// The built-in planners and those of every `--plugin lib.so` given.
-PlannerRegistry RegistryWithPlugins(const CliArgs& args);
+// The built-in planners, those of every `--plugin lib.so` given, and the
+// Python planner classes of every `--python module:Class` given and of the
+// suite `files`' {"python": "module:Class"} entries.
+PlannerRegistry RegistryWithPlugins(const CliArgs& args,
+                                    const std::vector<std::string>& files = {});
 
 }  // namespace povbench

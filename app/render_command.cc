@@ -327,7 +327,8 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
                       {"fps"},
                       {"pair"},
                       {"repeat"},
-                      {"plugin", true, true}});
+                      {"plugin", true, true},
+                      {"python", true, true}});
   if (args.positional().size() != 2 || !args.Has("out")) {
     args.Fail("arguments", kUsage);
   }

@@ -118,6 +118,7 @@ int Run(const std::string& command, const std::vector<std::string>& argv,
                       {"shard"},
                       {"resume", false},
                       {"plugin", true, true},
+                      {"python", true, true},
                       {"trajectories", false},
                       {"quiet", false}});
   for (const std::string& f : args.positional()) {
@@ -127,7 +128,7 @@ int Run(const std::string& command, const std::vector<std::string>& argv,
     args.Fail("arguments",
               "usage: povbench run SUITE_OR_SCENARIO.json... [--out R.json]");
   }
-  const PlannerRegistry registry = RegistryWithPlugins(args);
+  const PlannerRegistry registry = RegistryWithPlugins(args, files);
   std::vector<Suite> suites;
   for (const std::string& f : files) {
     suites.push_back(LoadSuiteOrScenario(f, registry));

@@ -202,6 +202,27 @@ void CheckSweepValues(const JsonNode& p, const PlannerInfo& info,
   }
 }
 
+// The planner type of an entry: "type", or "python": "module:Class", a
+// Python planner class the caller has registered (origin python:module:Class:
+// the CLI's --python and the Python module do, for every such entry).
+const PlannerInfo& EntryPlanner(const JsonNode& p, const std::string& file,
+                                const PlannerRegistry& registry) {
+  if (p.Has("type") == p.Has("python")) {
+    p.Fail("a planner entry needs \"type\" or \"python\" (one of them)");
+  }
+  if (p.Has("type")) {
+    return registry.Get(p.At("type").String(), file, p.path() + ".type");
+  }
+  const std::string spec = p.At("python").String();
+  for (const PlannerInfo& info : registry.planners()) {
+    if (info.origin == "python:" + spec) {
+      return info;
+    }
+  }
+  p.At("python").Fail("the Python planner \"" + spec +
+                      "\" is not loaded (expected module:Class)");
+}
+
 void ReadPlanners(const JsonNode& planners, const std::string& file,
                   const PlannerRegistry& registry, Suite* suite) {
   if (planners.ArraySize() == 0) {
@@ -209,9 +230,9 @@ void ReadPlanners(const JsonNode& planners, const std::string& file,
   }
   std::set<std::string> variant_names;
   for (const JsonNode& p : planners.Elements()) {
-    p.ExpectOnlyKeys({"name", "type", "params", "sweep"});
-    const std::string type = p.At("type").String();
-    const PlannerInfo& info = registry.Get(type, file, p.path() + ".type");
+    p.ExpectOnlyKeys({"name", "type", "python", "params", "sweep"});
+    const PlannerInfo& info = EntryPlanner(p, file, registry);
+    const std::string type = info.type;
     const std::string name = p.StringOr("name", info.DefaultVariantName());
     const nlohmann::json params = EntryParams(p, info, name);
     std::vector<std::pair<std::string, nlohmann::json>> variants = {

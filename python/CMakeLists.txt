@@ -1,11 +1,16 @@
-# The povbench Python module (docs/python.md): the compiled core _povbench
-# (pybind11, Debian's pybind11-dev, for Debian's /usr/bin/python3) and the
-# package around it, both laid out in build/python/povbench so that
-# PYTHONPATH=build/python imports povbench straight after scripts/build.
+# The povbench Python module (docs/python.md), pybind11 from Debian's
+# pybind11-dev, for Debian's /usr/bin/python3:
+#  - the bindings (an object library) once, linked into
+#  - the extension module _povbench, laid out with the package's Python
+#    half in build/python/povbench, so PYTHONPATH=build/python imports
+#    povbench straight after scripts/build;
+#  - the CLI's bridge, libpovbench_python_bridge.so beside the povbench
+#    binary: an embedded interpreter the CLI loads with dlopen only when a
+#    Python planner is asked for (the binary never links libpython).
 # Off, with a note, when pybind11 or Python's headers are missing.
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
   "The interpreter the povbench module is built for")
-find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(Python3 COMPONENTS Interpreter Development)
 find_package(pybind11 CONFIG)
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   message(STATUS "povbench: no Python module (needs python3-dev and "
@@ -13,20 +18,33 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 
-set(POVBENCH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/povbench)
-pybind11_add_module(povbench_python MODULE NO_EXTRAS
-  module.cc
+add_library(povbench_python_bindings OBJECT
+  bind_all.cc
   bind_env.cc
   bind_run.cc
   env_core.cc
   py_observation.cc
   python_planner.cc
   vector_env.cc)
-target_include_directories(povbench_python PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(povbench_python PRIVATE povbench_app)
+target_include_directories(povbench_python_bindings PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(povbench_python_bindings PUBLIC pybind11::headers
+  Python3::Module povbench_app)
+set_target_properties(povbench_python_bindings PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+set(POVBENCH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/povbench)
+pybind11_add_module(povbench_python MODULE NO_EXTRAS extension_module.cc)
+target_link_libraries(povbench_python PRIVATE povbench_python_bindings)
 set_target_properties(povbench_python PROPERTIES
   OUTPUT_NAME _povbench
   LIBRARY_OUTPUT_DIRECTORY ${POVBENCH_PYTHON_DIR})
+
+add_library(povbench_python_bridge SHARED bridge.cc)
+target_link_libraries(povbench_python_bridge PRIVATE povbench_python_bindings
+  pybind11::embed ${CMAKE_DL_LIBS})
+set_target_properties(povbench_python_bridge PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The pure-Python half, copied beside the compiled one at every build.
 file(GLOB POVBENCH_PYTHON_SOURCES CONFIGURE_DEPENDS
@@ -42,4 +60,5 @@ endforeach()
 add_custom_target(povbench_python_package ALL
   DEPENDS ${POVBENCH_PYTHON_COPIES})
 add_dependencies(povbench_python povbench_python_package)
+add_dependencies(povbench_python_bridge povbench_python_package)
 set(POVBENCH_PYTHON_MODULE ON PARENT_SCOPE)

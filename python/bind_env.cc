@@ -3,6 +3,7 @@
 // in povbench/env.py.
 #include <cstring>
 
+#include "python/bind_all.h"
 #include "python/env_core.h"
 #include "python/vector_env.h"
 #include <pybind11/numpy.h>

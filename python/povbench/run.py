@@ -1,5 +1,7 @@
 """Loading and running suites from Python, as `povbench run` does."""
 
+import importlib
+import json
 import os
 import sys
 
@@ -15,14 +17,47 @@ def _as_list(value):
     return list(value)
 
 
+def _import_class(spec):
+    module, _, name = spec.partition(":")
+    target = importlib.import_module(module)
+    for part in name.split("."):
+        target = getattr(target, part)
+    return target
+
+
+def _suite_classes(files, given):
+    """The classes of the suites' {"python": "module:Class"} entries that
+    `given` lacks (files that do not parse are left to the suite reader)."""
+    known = {f"{c.__module__}:{c.__qualname__}" for c in given}
+    found = []
+    for f in files:
+        try:
+            with open(f) as stream:
+                entries = json.load(stream).get("planners", [])
+        except (OSError, ValueError, AttributeError):
+            continue
+        for entry in entries if isinstance(entries, list) else []:
+            spec = entry.get("python") if isinstance(entry, dict) else None
+            if isinstance(spec, str) and spec not in known:
+                known.add(spec)
+                try:
+                    found.append(_import_class(spec))
+                except (ImportError, AttributeError, ValueError):
+                    pass  # The suite reader says it is not loaded.
+    return found
+
+
 def load_suite(files, python=None, plugins=None):
     """Suites or scenario files as one suite, checked as the CLI checks them
     (InputError naming the file, the place and the problem). `python`: the
-    Python planner classes the suite may name; `plugins`: plugin libraries.
+    Python planner classes the suite may name (besides those its
+    {"python": "module:Class"} entries name, imported here); `plugins`:
+    plugin libraries.
     """
-    return _povbench._load_suite(
-        [str(f) for f in _as_list(files)], _as_list(python),
-        [str(p) for p in _as_list(plugins)])
+    files = [str(f) for f in _as_list(files)]
+    python = _as_list(python)
+    return _povbench._load_suite(files, python + _suite_classes(files, python),
+                                 [str(p) for p in _as_list(plugins)])
 
 
 def planners(python=None, plugins=None):

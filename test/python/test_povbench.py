@@ -303,6 +303,62 @@ class InterruptTest(TmpDir):
         self.assertEqual(len(rest.episodes), 6)
 
 
+SUITE = os.path.join(SOURCE, "test/python/data/suite.json")
+
+
+class CliTest(TmpDir):
+    """The povbench binary hosts Python planners through its bridge."""
+
+    def cli(self, *args):
+        env = dict(os.environ)
+        return subprocess.run([POVBENCH, *args], capture_output=True,
+                              text=True, env=env)
+
+    def test_planners_lists_a_python_class(self):
+        listed = self.cli("planners", "--json", "--python",
+                          "goal_seeker:GoalSeeker")
+        self.assertEqual(listed.returncode, 0, listed.stderr)
+        types = {p["type"]: p["origin"] for p in json.loads(listed.stdout)}
+        self.assertEqual(types["py-goal-seeker"],
+                         "python:goal_seeker:GoalSeeker")
+        self.assertIn("povnav", types)
+
+    def test_a_missing_module_is_bad_input(self):
+        failed = self.cli("planners", "--python", "no_such_module:Planner")
+        self.assertEqual(failed.returncode, 2)
+        self.assertEqual(failed.stderr.strip(),
+                         "povbench: --python: no_such_module:Planner: "
+                         "ModuleNotFoundError: No module named "
+                         "'no_such_module'")
+
+    def test_a_suite_entry_naming_a_class_runs_as_from_python(self):
+        out = self.out("cli.json")
+        ran = self.cli("run", SUITE, "--out", out, "--quiet", "--pairs", "2",
+                       "--jobs", "2", "--planners", "seeker-fast,py-goal-seeker")
+        self.assertEqual(ran.returncode, 0, ran.stderr)
+        cli = povbench.load_report(out)
+        py = povbench.run(SUITE, out=self.out("py.json"), pairs=2, jobs=1,
+                          planners=["seeker-fast", "py-goal-seeker"])
+        for planner in ("seeker-fast", "py-goal-seeker"):
+            self.assertEqual(outcomes(cli, planner), outcomes(py, planner))
+            self.assertEqual(len(outcomes(cli, planner)), 2)
+        # The faster variant really ran with its own parameter.
+        self.assertNotEqual(outcomes(cli, "seeker-fast"),
+                            outcomes(cli, "py-goal-seeker"))
+
+    def test_an_unloaded_python_entry_is_bad_input(self):
+        with open(SUITE) as f:
+            doc = json.load(f)
+        doc["scenarios"] = [SMALL]
+        doc["planners"] = [{"python": "goal_seeker:NoSuchClass"}]
+        bad = self.out("bad-suite.json")
+        with open(bad, "w") as f:
+            json.dump(doc, f)
+        with self.assertRaises(povbench.InputError) as caught:
+            povbench.load_suite(bad)
+        self.assertEqual(caught.exception.place, "planners[0].python")
+
+
 class InputErrorTest(TmpDir):
     def test_bad_input_raises_input_error_as_the_cli_reports_it(self):
         with open(SMALL) as f:

@@ -1,17 +1,17 @@
-// The povbench Python module's compiled half, _povbench (the package
-// povbench wraps it: python/povbench/). One Bind* per part.
+// The compiled half of the povbench package (python/povbench/ wraps it),
+// one Bind* per part: made the extension module _povbench by
+// extension_module.cc, and embedded in the CLI's bridge by bridge.cc.
+#include "python/bind_all.h"
+
 #include "common/input_error.h"
 #include "python/loaded_suite.h"
 #include "python/py_observation.h"
-#include <pybind11/pybind11.h>
-
-namespace povbench {
-void BindEnv(pybind11::module_& m);
-}  // namespace povbench
 
 namespace py = pybind11;
 
-PYBIND11_MODULE(_povbench, m) {
+namespace povbench {
+
+void BindAll(py::module_& m) {
   m.doc() = "povbench's C++ core (use the povbench package)";
   // povbench.InputError: a ValueError carrying file, place and problem, as
   // the CLI's one-line message does.
@@ -31,7 +31,9 @@ PYBIND11_MODULE(_povbench, m) {
       PyErr_SetObject(input_error.ptr(), error.ptr());
     }
   });
-  povbench::BindObservation(m);
-  povbench::BindRun(m);
-  povbench::BindEnv(m);
+  BindObservation(m);
+  BindRun(m);
+  BindEnv(m);
 }
+
+}  // namespace povbench

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planners/registry/registry.h"
+
+namespace povbench {
+
+// Registers Python planner classes ("module:Class") through the Python
+// bridge (python/bridge_abi.h), loaded from beside the povbench binary (or
+// $POVBENCH_PYTHON_BRIDGE) on first use only. Throws InputError naming the
+// spec: no bridge built, a module that does not import, a class that is no
+// povbench.Planner, a type already registered.
+void AddPythonPlanners(const std::vector<std::string>& specs,
+                       PlannerRegistry* registry);
+
+// The "python" specs of the planner entries of suite files, so that the
+// registry can hold them before the suites are read (files that do not
+// parse are left to the suite reader to report).
+std::vector<std::string> PythonSpecsOfSuites(
+    const std::vector<std::string>& files);
+
+}  // namespace povbench

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace povbench {
+
+// Everything of the compiled module: InputError, observations, runs,
+// environments.
+void BindAll(pybind11::module_& m);
+void BindEnv(pybind11::module_& m);
+
+}  // namespace povbench
