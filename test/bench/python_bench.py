@@ -75,22 +75,28 @@ def env_step(repeats, steps=200):
 
 
 def job_scaling(repeats, pairs, out):
-    walls = {1: [], 2: []}
-    for _ in range(repeats):
-        for jobs in (1, 2):
-            r = povbench.run(ENV1, out=out, jobs=jobs, pairs=pairs,
-                             python=[goal_seeker.GoalSeeker],
-                             planners=["py-goal-seeker"])
-            walls[jobs].append(r.wall_s)
-    ratio = [a / b for a, b in zip(walls[1], walls[2])]
-    print(f"py-goal-seeker on env1, {pairs} pairs: jobs 1 wall s "
-          f"{spread(walls[1])}; jobs 2 wall s {spread(walls[2])}; "
-          f"speed-up {spread(ratio)}")
+    """The Python goal seeker's run at 1 and 2 jobs, and the C++ plugin's
+    beside it as the control: on a shared machine the plugin's speed-up is
+    what 2 jobs can give at that moment."""
+    for planner in ("py-goal-seeker", "goal-seeker"):
+        walls = {1: [], 2: []}
+        for _ in range(repeats):
+            for jobs in (1, 2):
+                r = povbench.run(ENV1, out=out, jobs=jobs, pairs=pairs,
+                                 python=[goal_seeker.GoalSeeker],
+                                 plugins=["build/libpovbench_goal_seeker.so"],
+                                 planners=[planner])
+                walls[jobs].append(r.wall_s)
+        ratio = [a / b for a, b in zip(walls[1], walls[2])]
+        print(f"{planner} on env1, {pairs} pairs: jobs 1 wall s "
+              f"{spread(walls[1])}; jobs 2 wall s {spread(walls[2])}; "
+              f"speed-up {spread(ratio)}")
 
 
-def vector_env(repeats, calls):
+def vector_env(repeats, calls, jobs):
     for n in (1, 2, 8, 32):
-        env = povbench.VectorEnv(ENV1, n, sensors=("mask",), seed=1, jobs=2)
+        env = povbench.VectorEnv(ENV1, n, sensors=("mask",), seed=1,
+                                 jobs=jobs)
         env.reset()
         actions = np.tile([0.0, 0.3], (n, 1))
         rates = []
@@ -100,7 +106,7 @@ def vector_env(repeats, calls):
             for _ in range(k):
                 env.step(actions)
             rates.append(n * k / (time.perf_counter() - start))
-        print(f"VectorEnv n={n:2d} steps/s: {spread(rates)}")
+        print(f"VectorEnv n={n:2d} jobs={jobs} steps/s: {spread(rates)}")
 
 
 def main():
@@ -108,6 +114,7 @@ def main():
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--only", default="call,env,jobs,vector")
+    parser.add_argument("--vector-jobs", type=int, default=2)
     args = parser.parse_args()
     only = args.only.split(",")
     with tempfile.TemporaryDirectory() as tmp:
@@ -120,7 +127,8 @@ def main():
             job_scaling(max(2, args.repeats // 2), 2 if args.quick else 6,
                         out)
         if "vector" in only:
-            vector_env(args.repeats, 64 if args.quick else 256)
+            vector_env(args.repeats, 64 if args.quick else 256,
+                       args.vector_jobs)
 
 
 if __name__ == "__main__":
