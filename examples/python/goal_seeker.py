@@ -45,9 +45,19 @@ class GoalSeeker(povbench.Planner):
         return ("mask",)
 
     def act(self, obs):
-        return decide(obs.mask, obs.goal, obs.goal_tolerance,
-                      obs.robot.v_max, obs.robot.omega_max,
-                      self.params["gain"], self.params["speed"])
+        v, omega = decide(obs.mask, obs.goal, obs.goal_tolerance,
+                          obs.robot.v_max, obs.robot.omega_max,
+                          self.params["gain"], self.params["speed"])
+        if obs.trace is not None:  # Only when the harness renders.
+            h, w = obs.mask.shape
+            box = [(w * 3 // 8, h * 3 // 4), (w * 5 // 8, h * 3 // 4),
+                   (w * 5 // 8, h - 1), (w * 3 // 8, h - 1),
+                   (w * 3 // 8, h * 3 // 4)]
+            obs.trace.polyline("clear-ahead box", box,
+                               color=(0, 200, 0) if v > 0 else (220, 0, 0),
+                               thickness=2)
+            obs.trace.scalar("bearing", math.atan2(obs.goal[1], obs.goal[0]))
+        return v, omega
 
 
 def main():

@@ -246,9 +246,9 @@ def main(argv):
         return sorted(set(out))
 
     for path in files("scenarios/*.json", "scenarios/studies/*.json",
-                      "scenarios/barn/*.json"):
+                      "scenarios/barn/*.json", "test/python/data/small.json"):
         c.check_file("scenario", path)
-    for path in files("scenarios/suites/*.json"):
+    for path in files("scenarios/suites/*.json", "test/python/data/suite.json"):
         c.check_file("suite", path)
     for path in files("reports/*.json", "reports/ablations/*.json",
                       "test/**/data/*report*.json"):
