@@ -1,6 +1,7 @@
 // povbench from Python: registries, suites, runs, single episodes and
 // reports. The C++ work runs with the GIL released; Python planners take it
 // for their calls only.
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
@@ -208,7 +209,17 @@ RunResult RunInterruptibly(const Suite& suite, const RunOptions& options) {
 
 py::dict RunPython(const LoadedSuite& loaded, const py::dict& o) {
   Suite suite = loaded.suite;
-  ApplyChanges(ReadChanges(o), &suite);
+  try {
+    ApplyChanges(ReadChanges(o), &suite);
+  } catch (const InputError& e) {
+    // Named as the CLI's options there: here, povbench.run's keywords.
+    std::string place = e.place();
+    if (place.rfind("--", 0) == 0) {
+      place = place.substr(2);
+      std::replace(place.begin(), place.end(), '-', '_');
+    }
+    throw InputError("povbench.run", place, e.problem());
+  }
   ApplyOdometry(o, &suite);
   RunOptions options = ReadOptions(o);
   if (o.contains("progress") && !o["progress"].is_none()) {

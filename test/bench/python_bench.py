@@ -46,18 +46,22 @@ def spread(values):
 
 
 def call_overhead(repeats, out):
-    """Per-call wall time (µs) of the planner call as the harness times it,
-    pooled over a 60 s episode of env1 at jobs 1 (600 calls)."""
+    """Per-call time (µs) of the planner call as the harness times it (wall,
+    and thread CPU, which a busy machine does not inflate), over one
+    episode of env1 at jobs 1."""
     for planner in ("py-idle", "py-touch", "goal-seeker"):
-        means, p50s = [], []
+        times = {"wall mean": [], "wall p50": [], "cpu mean": [],
+                 "cpu p50": []}
         for _ in range(repeats):
             ep = povbench.run_episode(
                 ENV1, planner, pair=0, python=[Idle, Touch],
                 plugins=["build/libpovbench_goal_seeker.so"])
-            means.append(ep["compute_ms"]["mean"] * 1000)
-            p50s.append(ep["compute_ms"]["p50"] * 1000)
-        print(f"call {planner:12s} mean µs: {spread(means)};  "
-              f"p50 µs: {spread(p50s)}  ({ep['actions']} calls)")
+            for clock, key in (("wall", "compute_ms"),
+                               ("cpu", "compute_cpu_ms")):
+                times[f"{clock} mean"].append(ep[key]["mean"] * 1000)
+                times[f"{clock} p50"].append(ep[key]["p50"] * 1000)
+        print(f"call {planner:12s} ({ep['actions']} calls) µs: " + "; ".join(
+            f"{k} {spread(v)}" for k, v in times.items()))
 
 
 def env_step(repeats, steps=200):

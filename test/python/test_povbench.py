@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import numpy as np
@@ -287,6 +288,10 @@ class InterruptTest(TmpDir):
             seen.append(p)
             if p["done"] == 1 and not p["finished"]:
                 os.kill(os.getpid(), signal.SIGINT)
+                # The run waits here (progress is called under its lock)
+                # while the main thread takes the signal: no further
+                # episode can finish first, however fast the machine.
+                time.sleep(0.3)
 
         with self.assertRaises(KeyboardInterrupt):
             povbench.run(SMALL, out=out, jobs=1, progress=progress,
@@ -380,6 +385,13 @@ class InputErrorTest(TmpDir):
         self.assertIn("-3", error.problem)
         self.assertEqual(cli.stderr.strip(), "povbench: " + str(error))
         self.assertTrue(str(error).endswith(error.problem))
+
+    def test_an_unknown_variant_names_the_keyword(self):
+        with self.assertRaises(povbench.InputError) as caught:
+            povbench.run(SMALL, out=self.out("r.json"), planners=["nope"])
+        self.assertEqual(caught.exception.file, "povbench.run")
+        self.assertEqual(caught.exception.place, "planners")
+        self.assertIn("nope", caught.exception.problem)
 
     def test_a_bad_report_raises_input_error(self):
         path = self.out("r.json")
