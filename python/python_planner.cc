@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "common/input_error.h"
 #include "python/py_observation.h"
@@ -52,10 +53,26 @@ PlannerNeeds ReadNeeds(const py::object& instance) {
 // Python runs.
 class PythonPlanner : public Planner {
  public:
+  // Made under the GIL on the thread that will call it.
   PythonPlanner(SharedPyObject instance, PlannerNeeds needs)
       : instance_(std::move(instance)),
         act_(Share(instance_->attr("act"))),
-        needs_(needs) {}
+        needs_(needs),
+        thread_(std::this_thread::get_id()) {
+    // Keeps this thread's Python thread state for the episode: otherwise
+    // pybind11 makes and clears one at every call from a C++ thread.
+    py::gil_scoped_acquire hold;
+    hold.inc_ref();
+  }
+
+  ~PythonPlanner() override {
+    py::gil_scoped_acquire gil;
+    act_.reset();
+    instance_.reset();
+    if (thread_ == std::this_thread::get_id()) {
+      gil.dec_ref();  // The hold of the constructor; the state goes with gil.
+    }
+  }
 
   PlannerNeeds needs() const override { return needs_; }
 
@@ -88,6 +105,7 @@ class PythonPlanner : public Planner {
   SharedPyObject instance_;
   SharedPyObject act_;
   PlannerNeeds needs_;
+  std::thread::id thread_;
 };
 
 std::string StrAttr(const py::object& cls, const char* name,

@@ -48,14 +48,16 @@ def spread(values):
 def call_overhead(repeats, out):
     """Per-call time (µs) of the planner call as the harness times it (wall,
     and thread CPU, which a busy machine does not inflate), over one
-    episode of env1 at jobs 1."""
+    episode of env1 run as povbench.run runs it (a worker thread, jobs 1).
+    """
     for planner in ("py-idle", "py-touch", "goal-seeker"):
         times = {"wall mean": [], "wall p50": [], "cpu mean": [],
                  "cpu p50": []}
         for _ in range(repeats):
-            ep = povbench.run_episode(
-                ENV1, planner, pair=0, python=[Idle, Touch],
-                plugins=["build/libpovbench_goal_seeker.so"])
+            ep = povbench.run(
+                ENV1, out=out, jobs=1, pairs=1, planners=[planner],
+                python=[Idle, Touch],
+                plugins=["build/libpovbench_goal_seeker.so"]).episodes[0]
             for clock, key in (("wall", "compute_ms"),
                                ("cpu", "compute_cpu_ms")):
                 times[f"{clock} mean"].append(ep[key]["mean"] * 1000)
