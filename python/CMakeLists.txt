@@ -7,7 +7,13 @@
 #  - the CLI's bridge, libpovbench_python_bridge.so beside the povbench
 #    binary: an embedded interpreter the CLI loads with dlopen only when a
 #    Python planner is asked for (the binary never links libpython).
-# Off, with a note, when pybind11 or Python's headers are missing.
+# Off, with a note, when pybind11 or Python's headers are missing, and in
+# sanitizer and fuzz builds.
+if(POVBENCH_SANITIZE OR POVBENCH_FUZZ)
+  # An instrumented module cannot load into the uninstrumented python3.
+  message(STATUS "povbench: no Python module in sanitizer or fuzz builds")
+  return()
+endif()
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
   "The interpreter the povbench module is built for")
 find_package(Python3 COMPONENTS Interpreter Development)
