@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -158,23 +159,25 @@ py::dict ProgressDict(const RunProgress& p) {
   return d;
 }
 
-// Runs the suite on a thread of its own while this (Python's main) thread
-// waits without the GIL, looking for Ctrl-C every 50 ms: a KeyboardInterrupt
-// cancels the run, which writes what finished (as the CLI does), and is
-// raised once the report is on disk.
-RunResult RunInterruptibly(const Suite& suite, const RunOptions& options) {
+// Runs `work(cancel)` on a thread of its own while this (Python's main)
+// thread waits without the GIL, looking for Ctrl-C every 50 ms: a
+// KeyboardInterrupt sets `cancel` (a run then writes what finished, as the
+// CLI does) and is raised once the work has returned. Python planners thus
+// never run on the main thread, where the interrupt would be raised inside
+// their act().
+void RunInterruptibly(
+    const std::function<void(const std::atomic<bool>& cancel)>& work) {
   std::atomic<bool> cancel{false};
   std::mutex mutex;
   std::condition_variable finished;
   bool done = false;
-  RunResult result;
   std::exception_ptr error;
   std::optional<py::error_already_set> interrupt;
   {
     py::gil_scoped_release release;
     std::thread runner([&] {
       try {
-        result = RunSuite(suite, options, cancel);
+        work(cancel);
       } catch (...) {
         error = std::current_exception();
       }
@@ -204,7 +207,6 @@ RunResult RunInterruptibly(const Suite& suite, const RunOptions& options) {
   if (interrupt) {
     throw std::move(*interrupt);
   }
-  return result;
 }
 
 py::dict RunPython(const LoadedSuite& loaded, const py::dict& o) {
@@ -233,7 +235,10 @@ py::dict RunPython(const LoadedSuite& loaded, const py::dict& o) {
       }
     };
   }
-  const RunResult r = RunInterruptibly(suite, options);
+  RunResult r;
+  RunInterruptibly([&](const std::atomic<bool>& cancel) {
+    r = RunSuite(suite, options, cancel);
+  });
   options.on_progress = nullptr;
   py::dict out;
   out["report"] = FromJson(ToJson(r.report));
@@ -263,8 +268,7 @@ py::object RunOneEpisode(const LoadedSuite& loaded, const std::string& scenario,
         "no variant \"" + planner + "\" (the suite has " + known + ")");
   }
   EpisodeResult result;
-  {
-    py::gil_scoped_release release;
+  RunInterruptibly([&](const std::atomic<bool>& cancel) {
     std::optional<PreparedScenario> ps;
     for (const SuiteScenario& s : suite.scenarios) {
       PreparedScenario p = PrepareScenario(s, suite.seed);
@@ -286,8 +290,8 @@ py::object RunOneEpisode(const LoadedSuite& loaded, const std::string& scenario,
                            std::to_string(ps->scenario.episodes.repeats) +
                            " trials each)");
     }
-    const EpisodeSetup setup =
-        MakeEpisodeSetup(suite, *ps, pair, repeat, *variant);
+    EpisodeSetup setup = MakeEpisodeSetup(suite, *ps, pair, repeat, *variant);
+    setup.cancel = &cancel;
     try {
       std::unique_ptr<Planner> p = variant->info->create(
           variant->values, MakePlannerContext(ps->scenario));
@@ -299,7 +303,7 @@ py::object RunOneEpisode(const LoadedSuite& loaded, const std::string& scenario,
       result.outcome = Outcome::kPlannerError;
       result.reason = std::string("the planner could not be made: ") + e.what();
     }
-  }
+  });
   return FromJson(ToJson(result));
 }
 

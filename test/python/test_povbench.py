@@ -364,6 +364,30 @@ class CliTest(TmpDir):
         self.assertEqual(caught.exception.place, "planners[0].python")
 
 
+class SelfInterrupting(povbench.Planner):
+    """Sends Ctrl-C to its own process at its third call."""
+    name = "py-self-interrupting"
+
+    def reset(self, context):
+        self.calls = 0
+
+    def act(self, obs):
+        self.calls += 1
+        if self.calls == 3:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.3)  # The main thread takes it meanwhile.
+        return (0.0, 0.0)
+
+
+class EpisodeInterruptTest(unittest.TestCase):
+    def test_ctrl_c_during_run_episode_interrupts_it(self):
+        # Not a planner_error: act() runs off the main thread, which
+        # raises the KeyboardInterrupt once the episode has stopped.
+        with self.assertRaises(KeyboardInterrupt):
+            povbench.run_episode(SMALL, "py-self-interrupting", pair=0,
+                                 python=[SelfInterrupting])
+
+
 class InputErrorTest(TmpDir):
     def test_bad_input_raises_input_error_as_the_cli_reports_it(self):
         with open(SMALL) as f:
