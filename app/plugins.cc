@@ -7,13 +7,16 @@
 namespace povbench {
 
 PlannerRegistry RegistryWithPlugins(const CliArgs& args,
-                                    const std::vector<std::string>& files) {
+                                    const std::vector<std::string>& files,
+                                    const std::vector<std::string>& more) {
   PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   for (const std::string& plugin : args.Values("plugin")) {
     registry.LoadPlugin(plugin);
   }
   std::vector<std::string> python = args.Values("python");
-  for (const std::string& spec : PythonSpecsOfSuites(files)) {
+  std::vector<std::string> found = PythonSpecsOfSuites(files);
+  found.insert(found.end(), more.begin(), more.end());
+  for (const std::string& spec : found) {
     if (std::find(python.begin(), python.end(), spec) == python.end()) {
       python.push_back(spec);
     }

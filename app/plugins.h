@@ -9,9 +9,10 @@
 namespace povbench {
 
 // The built-in planners, those of every `--plugin lib.so` given, and the
-// Python planner classes of every `--python module:Class` given and of the
-// suite `files`' {"python": "module:Class"} entries.
-PlannerRegistry RegistryWithPlugins(const CliArgs& args,
-                                    const std::vector<std::string>& files = {});
+// Python planner classes of every `--python module:Class` given, of the
+// suite `files`' {"python": "module:Class"} entries and of `python`.
+PlannerRegistry RegistryWithPlugins(
+    const CliArgs& args, const std::vector<std::string>& files = {},
+    const std::vector<std::string>& python = {});
 
 }  // namespace povbench

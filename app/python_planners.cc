@@ -92,4 +92,22 @@ std::vector<std::string> PythonSpecsOfSuites(
   return specs;
 }
 
+std::vector<std::string> PythonSpecsOfReport(const std::string& report_file) {
+  std::vector<std::string> specs;
+  try {
+    const nlohmann::json doc = ParseJsonFile(report_file);
+    const nlohmann::json planners =
+        doc.value("/context/suite/planners"_json_pointer, nlohmann::json());
+    for (const nlohmann::json& p : planners) {
+      const std::string origin = p.is_object() ? p.value("origin", "") : "";
+      if (origin.rfind("python:", 0) == 0) {
+        specs.push_back(origin.substr(7));
+      }
+    }
+  } catch (const std::exception&) {
+    // The report reader says what is wrong with the file.
+  }
+  return specs;
+}
+
 }  // namespace povbench

@@ -21,4 +21,8 @@ void AddPythonPlanners(const std::vector<std::string>& specs,
 std::vector<std::string> PythonSpecsOfSuites(
     const std::vector<std::string>& files);
 
+// The Python planners a report's run used (context.suite.planners[] of
+// origin python:module:Class), so that rendering it loads them again.
+std::vector<std::string> PythonSpecsOfReport(const std::string& report_file);
+
 }  // namespace povbench

@@ -11,6 +11,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/plugins.h"
+#include "app/python_planners.h"
 #include "common/input_error.h"
 #include "engine/prepared_scenario.h"
 #include "render/label_image.h"
@@ -84,7 +85,9 @@ struct Replay {
 class Renderer {
  public:
   Renderer(const CliArgs& args, const std::string& report_file)
-      : report_file_(report_file), registry_(RegistryWithPlugins(args)) {
+      : report_file_(report_file),
+        registry_(
+            RegistryWithPlugins(args, {}, PythonSpecsOfReport(report_file))) {
     report_ = ReadReport(report_file);
     suite_ = SuiteFromReport(report_.context, report_file, registry_);
   }

@@ -351,6 +351,25 @@ class CliTest(TmpDir):
         self.assertNotEqual(outcomes(cli, "seeker-fast"),
                             outcomes(cli, "py-goal-seeker"))
 
+    def test_render_loads_the_python_planner_the_report_names(self):
+        out = self.out("r.json")
+        ran = self.cli("run", SMALL, "--python", "goal_seeker:GoalSeeker",
+                       "--planners", "py-goal-seeker", "--pairs", "2",
+                       "--out", out, "--quiet")
+        self.assertEqual(ran.returncode, 0, ran.stderr)
+        png = self.out("tick.png")
+        # No --python: the report's echo names python:goal_seeker:GoalSeeker.
+        drawn = self.cli("render", "tick", out, "--episode",
+                         "small:1:py-goal-seeker", "--tick", "5", "--out", png)
+        self.assertEqual(drawn.returncode, 0, drawn.stderr)
+        from PIL import Image
+        image = np.array(Image.open(png).convert("RGB"))
+        # The goal seeker's trace draws its clear-ahead box in pure green
+        # (driving) or red (not): one of them is in the picture.
+        green = np.all(image == (0, 200, 0), axis=-1).sum()
+        red = np.all(image == (220, 0, 0), axis=-1).sum()
+        self.assertGreater(green + red, 50)
+
     def test_an_unloaded_python_entry_is_bad_input(self):
         with open(SUITE) as f:
             doc = json.load(f)
