@@ -84,6 +84,9 @@ class EpisodeRun {
     if (needs_.camera()) {
       renderer_ = std::make_unique<CameraRenderer>(camera_);
     }
+    if (needs_.laser) {
+      laser_ = std::make_unique<LaserScanner>(scenario_.laser);
+    }
     obs_.camera = &camera_;
     obs_.goal_tolerance = scenario_.episodes.goal_tolerance;
     obs_.robot = scenario_.robot;
@@ -119,6 +122,7 @@ class EpisodeRun {
     obs_.v = world_.measured_v();
     obs_.omega = world_.measured_omega();
     obs_.goal_body = odometry_.GoalInBody();
+    obs_.odometry = odometry_.believed();
     if (renderer_) {
       renderer_->Render(world_, *setup_.terrain, &frame_);
       const cv::Mat& labels = segmentation_.Apply(frame_.labels, &rng_);
@@ -127,6 +131,12 @@ class EpisodeRun {
         NavigabilityMask(labels, scenario_.navigable, &obs_.mask);
       }
       obs_.depth = needs_.depth ? frame_.depth : cv::Mat();
+    }
+    if (laser_) {
+      // After the segmentation model: the laser's draws come last, so that
+      // a planner without it keeps the stream it had.
+      laser_->Scan(world_, &rng_, &scan_);
+      obs_.scan = &scan_;
     }
     if (needs_.reference_obstacles) {
       reference_ = ReferenceObstacles(world_, needs_.reference_radius);
@@ -249,6 +259,8 @@ class EpisodeRun {
   EpisodeResult result_;
   std::unique_ptr<CameraRenderer> renderer_;
   CameraFrame frame_;
+  std::unique_ptr<LaserScanner> laser_;
+  LaserScan scan_;
   Observation obs_;
   std::vector<Shape> reference_;
   PlannerTrace trace_;

@@ -9,6 +9,7 @@
 #include "report/episode_result.h"
 #include "world/scenario/scenario.h"
 #include "world/sensors/camera_renderer.h"
+#include "world/sensors/laser_scanner.h"
 #include "world/sensors/odometry.h"
 #include "world/sensors/segmentation.h"
 #include "world/sim/pairs.h"

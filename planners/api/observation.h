@@ -5,9 +5,11 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "world/geometry/pose2.h"
 #include "world/geometry/robot_spec.h"
 #include "world/geometry/shape.h"
 #include "world/sensors/camera_model.h"
+#include "world/sensors/laser_scan.h"
 
 namespace povbench {
 
@@ -24,6 +26,11 @@ struct Observation {
   // The goal in the body frame, from (possibly noisy) odometry.
   Eigen::Vector2d goal_body = Eigen::Vector2d::Zero();
   double goal_tolerance = 0.5;
+  // The robot's pose as odometry believes it: it begins at the start pose
+  // in the arena's frame and integrates the measured motion (exact unless
+  // the odometry is noisy). A map-building planner's odom frame, as
+  // move_base's; the goal in the body frame comes from the same belief.
+  Pose2 odometry;
   double v = 0.0;      // Measured forward velocity, m/s.
   double omega = 0.0;  // Measured yaw rate, rad/s.
   RobotSpec robot;
@@ -31,6 +38,9 @@ struct Observation {
   // reference planners only (the full-knowledge DWA); vision planners never
   // get it. Filled only for planners that declare `reference_obstacles`.
   const std::vector<Shape>* reference_obstacles = nullptr;
+  // The laser scan of this tick; filled only for planners that declare
+  // `laser`.
+  const LaserScan* scan = nullptr;
 };
 
 // The command: forward velocity (m/s) and yaw rate (rad/s). The harness

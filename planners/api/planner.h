@@ -17,6 +17,7 @@ struct PlannerNeeds {
   bool depth = false;
   bool reference_obstacles = false;
   double reference_radius = 0.0;  // m, around the robot.
+  bool laser = false;             // The 2-D laser scan (Observation::scan).
 
   bool camera() const { return labels || mask || depth; }
 };

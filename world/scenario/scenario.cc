@@ -149,6 +149,32 @@ void ReadCamera(const JsonNode& node, CameraSpec* c) {
   }
 }
 
+void ReadLaser(const JsonNode& node, LaserSpec* l) {
+  node.ExpectOnlyKeys({"fov_deg", "beams", "range_min", "range_max",
+                       "mount_forward", "mount_height", "range_noise",
+                       "dropout"});
+  ReadPositive(node, "fov_deg", &l->fov_deg);
+  if (l->fov_deg > 360.0) {
+    node.At("fov_deg").Fail("must be at most 360");
+  }
+  l->beams = node.IntOr("beams", l->beams);
+  if (l->beams < 1 || l->beams > 100000) {
+    node.At("beams").Fail("must be in [1, 100000]");
+  }
+  ReadNonNegative(node, "range_min", &l->range_min);
+  ReadPositive(node, "range_max", &l->range_max);
+  if (l->range_min >= l->range_max) {
+    node.Fail("range_min must be below range_max");
+  }
+  l->mount_forward = node.NumberOr("mount_forward", l->mount_forward);
+  ReadNonNegative(node, "mount_height", &l->mount_height);
+  ReadNonNegative(node, "range_noise", &l->range_noise);
+  ReadNonNegative(node, "dropout", &l->dropout);
+  if (l->dropout > 1.0) {
+    node.At("dropout").Fail("must be a probability in [0, 1]");
+  }
+}
+
 void ExpectFreeStart(const Scenario& s, const JsonNode& node,
                      const Eigen::Vector3d& start) {
   bool outside = false;
@@ -287,7 +313,7 @@ Scenario ParseScenario(const nlohmann::json& document,
   const JsonNode root(document, file, "");
   root.ExpectOnlyKeys({"schema", "name", "description", "arena", "ground",
                        "navigable", "obstacles", "generate", "episodes",
-                       "pairs", "robot", "camera", "barn"});
+                       "pairs", "robot", "camera", "laser", "barn"});
   Scenario s;
   s.file = file;
   s.source_json = document;
@@ -308,6 +334,8 @@ Scenario ParseScenario(const nlohmann::json& document,
     ReadRobot(root.At("robot"), &s.robot);
   if (root.Has("camera"))
     ReadCamera(root.At("camera"), &s.camera);
+  if (root.Has("laser"))
+    ReadLaser(root.At("laser"), &s.laser);
 
   if (root.Has("ground")) {
     ReadGround(root.At("ground"), &s);

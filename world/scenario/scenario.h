@@ -14,6 +14,7 @@
 #include "world/geometry/shape.h"
 #include "world/scenario/semantic_classes.h"
 #include "world/sensors/camera_model.h"
+#include "world/sensors/laser_scan.h"
 
 namespace povbench {
 
@@ -102,6 +103,7 @@ struct Scenario {
   std::vector<StartGoal> pairs;  // Explicit pairs; empty = generate.
   RobotSpec robot;
   CameraSpec camera;
+  LaserSpec laser;
   std::optional<BarnSpec> barn;
   nlohmann::json source_json;  // The file as read, for provenance.
 
