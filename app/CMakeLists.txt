@@ -3,7 +3,9 @@
 add_library(povbench_app
   cli_args.cc
   commands.cc
+  export_command.cc
   gate_command.cc
+  import_barn_command.cc
   import_command.cc
   interrupt.cc
   merge_command.cc
@@ -12,6 +14,7 @@ add_library(povbench_app
   power_command.cc
   progress.cc
   render_command.cc
+  scenario_format.cc
   run_command.cc
   suite_changes.cc
   table_command.cc

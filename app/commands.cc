@@ -31,6 +31,13 @@ const std::map<std::string, Command>& Commands() {
         "      [--segmentation SPEC] [--shard i/N] [--resume]\n"
         "      [--plugin lib.so] [--trajectories] [--quiet]\n"
         "      run suites or scenarios (scenarios alone run every planner)"}},
+      {"export",
+       {RunExportCommand,
+        "export --barn R.json [--planner P] [--out results.txt]\n"
+        "      a report of BARN worlds as the lines BARN's report_test.py "
+        "reads\n"
+        "      (world succeeded collided timeout time metric) and its "
+        "summary line"}},
       {"gate",
        {RunGateCommand,
         "gate --baseline B.json R.json [--rules G.json]\n"
@@ -41,6 +48,14 @@ const std::map<std::string, Command>& Commands() {
         "      [--name NAME] [--cylinder-class C] [--box-class C] [--margin "
         "M]\n"
         "      a scenario from a Gazebo world's static cylinders and boxes"}},
+      {"import-barn",
+       {RunImportBarnCommand,
+        "import-barn BARN_CHECKOUT --out DIR\n"
+        "      every BARN world of a checkout of the challenge's repository "
+        "as a\n"
+        "      scenario, and the suites barn-test.json (its test protocol) "
+        "and\n"
+        "      barn-all.json"}},
       {"merge",
        {RunMergeCommand, "merge --out R.json A.json B.json...   join shards"}},
       {"planners",
@@ -66,7 +81,8 @@ const std::map<std::string, Command>& Commands() {
       {"view",
        {RunViewCommand,
         "view SCENARIO.json (--pose x,y,yaw | --pair K) --out DIR\n      the "
-        "camera's images at a pose or at the start of pair K"}},
+        "camera's images and the laser scan at a pose or at the start of pair "
+        "K"}},
   };
   return commands;
 }

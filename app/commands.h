@@ -32,7 +32,9 @@ int RunPowerCommand(const std::vector<std::string>& argv);
 // SCENARIO.json`: a scenario from a Gazebo world's static cylinders and
 // boxes, with the BARN protocol's pair and limits under --barn and BARN's
 // reference length (for the BARN score) from --path.
+int RunExportCommand(const std::vector<std::string>& argv);
 int RunImportCommand(const std::vector<std::string>& argv);
+int RunImportBarnCommand(const std::vector<std::string>& argv);
 // `povbench render map|tick|video|scenario ...`: top-down maps with
 // trajectories, the planning image of a tick, episode videos; episodes are
 // run again from the report's echo of its suite (runs are deterministic),

@@ -4,6 +4,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/scenario_format.h"
 #include "common/input_error.h"
 #include "report/report.h"
 #include "world/import/gazebo_import.h"
@@ -14,47 +15,6 @@
 namespace povbench {
 
 namespace {
-
-// One JSON value on one line, with a space after every ':' and ',' like the
-// hand-written scenarios.
-std::string Inline(const nlohmann::ordered_json& j) {
-  std::string out;
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      out += (out.empty() ? "" : ", ") + nlohmann::json(it.key()).dump() +
-             ": " + Inline(it.value());
-    }
-    return "{" + out + "}";
-  }
-  if (j.is_array()) {
-    for (const auto& v : j) {
-      out += (out.empty() ? "" : ", ") + Inline(v);
-    }
-    return "[" + out + "]";
-  }
-  return j.dump();
-}
-
-// A scenario document with one top-level key a line and one obstacle or
-// pair a line, so that the files read (and diff) well.
-std::string FormatScenario(const nlohmann::ordered_json& scenario) {
-  std::string out = "{\n";
-  for (auto it = scenario.begin(); it != scenario.end(); ++it) {
-    out += "  " + nlohmann::json(it.key()).dump() + ": ";
-    const nlohmann::ordered_json& v = it.value();
-    if (v.is_array() && !v.empty() && v.front().is_object()) {
-      out += "[\n";
-      for (size_t i = 0; i < v.size(); ++i) {
-        out += "    " + Inline(v[i]) + (i + 1 < v.size() ? ",\n" : "\n");
-      }
-      out += "  ]";
-    } else {
-      out += Inline(v);
-    }
-    out += std::next(it) != scenario.end() ? ",\n" : "\n";
-  }
-  return out + "}\n";
-}
 
 std::string ObstacleClass(const CliArgs& args, const std::string& option,
                           const std::string& fallback) {

@@ -9,8 +9,10 @@
 #include "app/commands.h"
 #include "common/input_error.h"
 #include "render/label_image.h"
+#include "render/laser_render.h"
 #include "world/scenario/scenario.h"
 #include "world/sensors/camera_renderer.h"
+#include "world/sensors/laser_scanner.h"
 #include "world/sim/pairs.h"
 #include "world/sim/shortest_path.h"
 #include "world/sim/terrain_map.h"
@@ -94,9 +96,17 @@ int RunViewCommand(const std::vector<std::string>& argv) {
            WithClassLegend(ColorizeLabels(frame.labels), frame.labels));
   WritePng(dir / "mask.png", mask);
   WritePng(dir / "depth.png", depth_mm);
+  // The laser as the scenario declares it; noise and dropouts from a fixed
+  // stream (a view is not an episode).
+  LaserScanner laser(scenario.laser);
+  LaserScan scan;
+  Rng rng(scenario.episodes.seed);
+  laser.Scan(world, &rng, &scan);
+  WritePng(dir / "laser.png", DrawLaserScan(scan));
   std::cout << "wrote " << (dir / "labels.png").string() << ", "
             << (dir / "mask.png").string() << ", "
-            << (dir / "depth.png").string() << "\n";
+            << (dir / "depth.png").string() << ", "
+            << (dir / "laser.png").string() << "\n";
   return 0;
 }
 

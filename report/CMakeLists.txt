@@ -3,6 +3,7 @@
 # merging. Plain data and JSON: no Box2D, no OpenCV, no planners, so any
 # tool can read reports.
 add_library(povbench_report
+  barn_export.cc
   episode_result.cc
   gate.cc
   metrics.cc

@@ -4,6 +4,7 @@
 
 #include "planners/dwa/dwa_planner.h"
 #include "planners/idwa/idwa_planner.h"
+#include "planners/navstack/navstack_planner.h"
 #include "planners/povnav/povnav_planner.h"
 
 namespace povbench {
@@ -44,6 +45,11 @@ std::vector<PlannerInfo> BuiltinPlanners() {
           "dwa",
           "full-knowledge DWA: the same DWA core on the true obstacle "
           "geometry within a radius (a reference, not a vision planner)"),
+      Builtin<NavStackPlanner>(
+          "navstack",
+          "a move_base-like stack on the 2-D laser: costmaps from the scans, "
+          "global A*, base_local_planner's DWA, recoveries (BARN's "
+          "configuration)"),
   };
 }
 

@@ -4,8 +4,8 @@
 Usage: /usr/bin/python3 test/formats/check_schemas.py [REPO_ROOT]
 
 REPO_ROOT defaults to two levels above this script. Checked:
-  scenarios        scenarios/*.json, scenarios/studies/*.json, scenarios/barn/*.json
-  suites           scenarios/suites/*.json
+  scenarios        scenarios/*.json, scenarios/studies/*.json, scenarios/barn/world_*.json
+  suites           scenarios/suites/*.json, scenarios/barn/barn-*.json (import-barn's)
   reports          reports/*.json, reports/ablations/*.json, test/**/data/*report*.json,
                    each with the scenario documents its context.suite echoes
   gate rules       reports/gate-rules.json
@@ -246,9 +246,9 @@ def main(argv):
         return sorted(set(out))
 
     for path in files("scenarios/*.json", "scenarios/studies/*.json",
-                      "scenarios/barn/*.json"):
+                      "scenarios/barn/world_*.json"):
         c.check_file("scenario", path)
-    for path in files("scenarios/suites/*.json"):
+    for path in files("scenarios/suites/*.json", "scenarios/barn/barn-*.json"):
         c.check_file("suite", path)
     for path in files("reports/*.json", "reports/ablations/*.json",
                       "test/**/data/*report*.json"):

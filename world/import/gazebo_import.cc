@@ -163,13 +163,21 @@ void WriteEpisodes(const GazeboImportOptions& options, const Vector2d& offset,
   const Vector2d goal(kBarnGoalX, kBarnGoalY);
   if (options.barn) {
     const Vector2d a = start + offset;
+    // BARN has no stuck rule: stuck_progress 0 turns povbench's off.
     s["episodes"] = {{"time_limit", kBarnTimeLimit},
-                     {"goal_tolerance", kBarnGoalTolerance}};
+                     {"goal_tolerance", kBarnGoalTolerance},
+                     {"stuck_progress", 0.0}};
     s["pairs"] = nlohmann::ordered_json::array(
         {{{"start", {Round6(a.x()), Round6(a.y()), kBarnStartYaw}},
           {"goal", Point(goal + offset)}}});
+    // The Jackal's limits (its base controller's) and BARN's move_base
+    // rate, the same for every planner: they admit BARN's configuration.
     s["robot"] = {{"footprint", {kBarnRobotLength, kBarnRobotWidth}},
-                  {"v_max", kBarnTopSpeed}};
+                  {"v_max", kBarnTopSpeed},
+                  {"omega_max", kJackalOmegaMax},
+                  {"a_max", kJackalAccelMax},
+                  {"alpha_max", kJackalAlphaMax},
+                  {"control_rate", kBarnControlRate}};
   } else {
     // Pairs drawn across the whole arena: the defaults are made for 30 m
     // arenas and may ask for more distance than the world has.

@@ -70,6 +70,19 @@ inline constexpr double kBarnGoalTolerance = 1.0;  // m
 inline constexpr double kBarnTimeLimit = 100.0;    // s
 inline constexpr double kBarnRobotLength = 0.508;  // m, the Jackal's
 inline constexpr double kBarnRobotWidth = 0.43;    // footprint.
+// The Jackal's base limits (its controller's: 4 rad/s, 20 m/s^2, 25
+// rad/s^2; the 2 m/s top speed is kBarnTopSpeed) and BARN's move_base
+// controller frequency.
+inline constexpr double kJackalOmegaMax = 4.0;    // rad/s
+inline constexpr double kJackalAccelMax = 20.0;   // m/s^2
+inline constexpr double kJackalAlphaMax = 25.0;   // rad/s^2
+inline constexpr double kBarnControlRate = 20.0;  // Hz
+
+// BARN's test protocol (its test.sh): worlds 0, 6, ..., 294, ten trials
+// each.
+inline constexpr int kBarnWorlds = 300;
+inline constexpr int kBarnTestStride = 6;
+inline constexpr int kBarnTestRepeats = 10;
 
 // A cell (x, y) of BARN's 30 x 30 obstacle grid in Gazebo coordinates.
 Eigen::Vector2d BarnCellToGazebo(int64_t x, int64_t y);

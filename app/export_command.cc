@@ -1,0 +1,55 @@
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "report/barn_export.h"
+#include "report/report.h"
+
+namespace povbench {
+
+int RunExportCommand(const std::vector<std::string>& argv) {
+  const CliArgs args("export", argv, {{"barn"}, {"planner"}, {"out"}});
+  const auto file = args.Value("barn");
+  if (!file || !args.positional().empty()) {
+    args.Fail("arguments",
+              "usage: povbench export --barn REPORT.json [--planner P] "
+              "[--out results.txt]");
+  }
+  const Report report = ReadReport(*file);
+  std::vector<std::string> planners;
+  if (const auto p = args.Value("planner")) {
+    planners.push_back(*p);
+  } else {
+    std::set<std::string> seen;
+    for (const EpisodeResult& e : report.episodes) {
+      if (seen.insert(e.planner).second) {
+        planners.push_back(e.planner);
+      }
+    }
+  }
+  if (args.Has("out") && planners.size() != 1) {
+    args.Fail("--planner",
+              "the report has several planners: name the one to write");
+  }
+  std::string text;
+  for (const std::string& planner : planners) {
+    const std::vector<BarnLine> lines = BarnLines(report, planner, *file);
+    for (const BarnLine& line : lines) {
+      text += FormatBarnLine(line) + "\n";
+    }
+    const std::string summary = FormatBarnSummary(SummarizeBarn(lines));
+    std::cout << (planners.size() > 1 ? planner + ": " : "") << summary << "\n";
+  }
+  if (const auto out = args.Value("out")) {
+    WriteFileAtomically(*out, text);
+    std::cerr << "wrote " << *out << "\n";
+  } else if (planners.size() == 1) {
+    std::cout << text;  // After the summary: `tail -n +2` gives the file.
+  }
+  return 0;
+}
+
+}  // namespace povbench

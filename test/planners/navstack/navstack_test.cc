@@ -1,0 +1,190 @@
+// nav-stack's parts against hand-worked values: the costmap's marking,
+// clearing and inflation (costmap_2d's cost function), the global A*, the
+// distance maps and base_local_planner's critics, and the whole stack
+// driving round a wall that it only learns of through its laser.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "planners/dwa/critics.h"
+#include "planners/navstack/costmap.h"
+#include "planners/navstack/global_planner.h"
+#include "planners/navstack/local_planner.h"
+#include "test/test_support.h"
+
+namespace povbench::navstack {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector2i;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// A 10 m costmap centred at the origin: cell (c, r) spans
+// [-5 + 0.05 c, -5 + 0.05 (c + 1)) in x, likewise in y.
+Costmap TenMetres() {
+  return Costmap(CostmapSpec(), 10.0, Vector2d::Zero());
+}
+
+// One beam straight ahead reading `range` (and nothing else).
+LaserScan AheadScan(float range) {
+  LaserScan scan;
+  scan.spec.fov_deg = 0.0;  // A single beam at bearing 0.
+  scan.spec.beams = 1;
+  scan.ranges = {range};
+  return scan;
+}
+
+TEST(Costmap, MarksReturnsAndClearsWhatBeamsCrossLater) {
+  Costmap map = TenMetres();
+  const Pose2 pose{0.0, 0.0, 0.0};
+  // The sensor is 0.12 m ahead: a 1 m return marks x = 1.12, cell 122.
+  EXPECT_TRUE(map.Update(pose, AheadScan(1.0f)));
+  EXPECT_EQ(map.obstacles().at<uint8_t>(100, 122), 255);
+  // A return at 2.8 m, beyond obstacle_range (2.5 m), marks nothing, but
+  // its beam crosses the earlier return's cell and clears it.
+  EXPECT_TRUE(map.Update(pose, AheadScan(2.8f)));
+  EXPECT_EQ(cv::countNonZero(map.obstacles()), 0);
+  // So does a beam without a return (cleared out to 3 m).
+  map.Update(pose, AheadScan(1.0f));
+  EXPECT_TRUE(map.Update(pose, AheadScan(kInf)));
+  EXPECT_EQ(map.obstacles().at<uint8_t>(100, 122), 0);
+  EXPECT_EQ(cv::countNonZero(map.obstacles()), 0);
+}
+
+TEST(Costmap, InflationFollowsCostmap2dsCostFunction) {
+  Costmap map = TenMetres();
+  map.Update({0.0, 0.0, 0.0}, AheadScan(0.905f));  // x = 1.025: cell 120.
+  ASSERT_EQ(map.obstacles().at<uint8_t>(100, 120), 255);
+  map.Inflate();
+  EXPECT_EQ(map.cost(120, 100), kLethalCost);
+  // 0.10 m and 0.25 m away: within the inscribed radius 0.265 m.
+  EXPECT_EQ(map.cost(122, 100), kInscribedCost);
+  EXPECT_EQ(map.cost(120, 105), kInscribedCost);
+  // 0.30 m: 252 exp(-10 (0.30 - 0.265)) = 177.6.
+  EXPECT_EQ(map.cost(126, 100), 177);
+  EXPECT_EQ(map.cost(120, 94), 177);
+  // 0.35 m: beyond the inflation radius.
+  EXPECT_EQ(map.cost(127, 100), kFreeCost);
+}
+
+TEST(Costmap, RollsWithTheRobotKeepingWhatBothWindowsShare) {
+  Costmap map = TenMetres();
+  map.Update({0.0, 0.0, 0.0}, AheadScan(0.905f));  // Cell 120 at x = 1.025.
+  map.Recentre({2.0, 0.0});                        // 40 cells to the right.
+  EXPECT_EQ(map.obstacles().at<uint8_t>(100, 80), 255);
+  EXPECT_DOUBLE_EQ(map.origin().x(), -3.0);
+  map.ResetBeyond({2.0, 0.0}, 0.5);  // 0.975 m away: forgotten.
+  EXPECT_EQ(cv::countNonZero(map.obstacles()), 0);
+}
+
+TEST(GlobalPlanner, GoesRoundAWallThroughItsGap) {
+  Costmap map = TenMetres();
+  // A wall at x = 0 from y = -5 to 5 with a gap for y in [1.5, 2.5].
+  for (int r = 0; r < map.rows(); ++r) {
+    const double y = map.CenterOf(100, r).y();
+    if (y < 1.5 || y > 2.5) {
+      map.SetObstacle(100, r);
+    }
+  }
+  map.Inflate();
+  GlobalPlanner planner;
+  const std::vector<Vector2d> path = planner.Plan(map, {-2.0, 0.0}, {2.0, 0.0});
+  ASSERT_FALSE(path.empty());
+  double length = 0.0;
+  bool through_gap = false;
+  for (size_t i = 0; i < path.size(); ++i) {
+    EXPECT_LT(map.CostAt(path[i]), kInscribedCost);
+    if (std::abs(path[i].x()) < 0.05) {
+      through_gap = path[i].y() > 1.5 && path[i].y() < 2.5;
+    }
+    if (i > 0) {
+      length += (path[i] - path[i - 1]).norm();
+    }
+  }
+  EXPECT_TRUE(through_gap);
+  // At least the two straight legs to the gap's near corner, (0, ~1.82):
+  // 2 hypot(2, 1.82) = 5.41 m; a grid path within a few percent of it.
+  EXPECT_GT(length, 5.3);
+  EXPECT_LT(length, 6.2);
+  // No way through a closed wall.
+  for (int r = 0; r < map.rows(); ++r) {
+    map.SetObstacle(100, r);
+  }
+  map.Inflate();
+  EXPECT_TRUE(planner.Plan(map, {-2.0, 0.0}, {2.0, 0.0}).empty());
+}
+
+TEST(LocalPlanner, DistanceMapsCountFourNeighbourSteps) {
+  Costmap map = TenMetres();
+  std::vector<int> d;
+  GridDistances(map, {Vector2i(10, 10)}, &d);
+  EXPECT_EQ(d[10 * 200 + 10], 0);
+  EXPECT_EQ(d[14 * 200 + 13], 7);  // 3 across and 4 up.
+}
+
+// A costmap view of fixed values, to check the critics' arithmetic.
+class FixedView : public dwa::CostmapView {
+ public:
+  double FootprintCost(const motion::FootprintPose& p) const override {
+    return p.x > 1.5 ? -1.0 : 10.0 * p.x;
+  }
+  double PathDistance(double x, double) const override { return 3.0 * x; }
+  double GoalDistance(double x, double) const override { return 40.0 - x; }
+};
+
+TEST(LocalPlanner, CostmapCriticsAreNegatedBaseLocalPlannerCosts) {
+  const FixedView view;
+  dwa::CriticContext context;
+  context.costmap = &view;
+  const std::vector<motion::FootprintPose> poses = {{0.5, 0.0, 0.0},
+                                                    {1.0, 0.0, 0.0}};
+  const dwa::Trajectory t{0.5, 0.0, &poses, 0.0};
+  EXPECT_DOUBLE_EQ(dwa::PathDistanceCritic(t, context), -3.0);
+  EXPECT_DOUBLE_EQ(dwa::GoalDistanceCritic(t, context), -39.0);
+  EXPECT_DOUBLE_EQ(dwa::ObstacleCostCritic(t, context), -10.0);  // Largest.
+  const std::vector<motion::FootprintPose> into = {{1.0, 0.0, 0.0},
+                                                   {2.0, 0.0, 0.0}};
+  const dwa::Trajectory hit{0.5, 0.0, &into, 0.0};
+  EXPECT_EQ(dwa::ObstacleCostCritic(hit, context),
+            -std::numeric_limits<double>::infinity());
+  // The DWA's critics list does not offer them: they need a costmap.
+  for (const std::string& name : dwa::CriticNames()) {
+    EXPECT_NE(name, "path_distance");
+  }
+  EXPECT_NE(dwa::FindCritic("obstacle_cost"), nullptr);
+}
+
+// A 10 x 12 m room with a wall across its middle, open only at its left
+// end: the goal straight ahead is reached only by a detour the robot
+// learns of through its laser (nav-stack never gets reference obstacles).
+TEST(NavStack, DrivesRoundAWallItOnlySeesWithItsLaser) {
+  nlohmann::json j = testing::EmptyArena(10.0, 12.0);
+  j["obstacles"] = {{{"shape", "box"},
+                     {"center", {6.0, 6.0}},
+                     {"size", {8.0, 0.3}},
+                     {"height", 1.0},
+                     {"class", "wall"}}};
+  // BARN's rules: no stuck rule (the detour first leads away from the
+  // goal), the Jackal's limits at 20 Hz.
+  j["episodes"] = {{"time_limit", 60.0}, {"stuck_progress", 0.0}};
+  j["robot"] = {{"v_max", 2.0},
+                {"omega_max", 4.0},
+                {"a_max", 20.0},
+                {"alpha_max", 25.0},
+                {"control_rate", 20.0}};
+  const Scenario scenario = testing::ScenarioFromJson(j.dump());
+  const EpisodeResult r = testing::RunTestEpisode(
+      scenario, {6.0, 3.0, 1.5708}, {6.0, 9.0}, "navstack", {}, true);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess) << r.reason;
+  // It went round the wall's open (left) end, x < 2 at the wall's height.
+  bool left_of_wall = false;
+  for (const auto& s : r.trajectory) {
+    left_of_wall = left_of_wall || (std::abs(s.y - 6.0) < 0.3 && s.x < 2.0);
+  }
+  EXPECT_TRUE(left_of_wall);
+}
+
+}  // namespace
+}  // namespace povbench::navstack
