@@ -59,6 +59,9 @@ EpisodeStepper::EpisodeStepper(const EpisodeSetup& setup,
   if (needs_.camera()) {
     renderer_ = std::make_unique<CameraRenderer>(camera_);
   }
+  if (needs_.laser) {
+    laser_ = std::make_unique<LaserScanner>(scenario_.laser);
+  }
   obs_.camera = &camera_;
   obs_.goal_tolerance = scenario_.episodes.goal_tolerance;
   obs_.robot = scenario_.robot;
@@ -97,12 +100,14 @@ void EpisodeStepper::BeginTick() {
 }
 
 // Sense: the camera (only what the planner needs), the segmentation
-// model, the mask, the goal through odometry, reference geometry.
+// model, the mask, the goal through odometry, the laser, reference
+// geometry.
 void EpisodeStepper::Sense() {
   obs_.time = world_.time();
   obs_.v = world_.measured_v();
   obs_.omega = world_.measured_omega();
   obs_.goal_body = odometry_.GoalInBody();
+  obs_.odometry = odometry_.believed();
   if (renderer_) {
     renderer_->Render(world_, *setup_.terrain, &frame_);
     const cv::Mat& labels = segmentation_.Apply(frame_.labels, &rng_);
@@ -111,6 +116,12 @@ void EpisodeStepper::Sense() {
       NavigabilityMask(labels, scenario_.navigable, &obs_.mask);
     }
     obs_.depth = needs_.depth ? frame_.depth : cv::Mat();
+  }
+  if (laser_) {
+    // After the segmentation model: the laser's draws come last, so that
+    // a planner without it keeps the stream it had.
+    laser_->Scan(world_, &rng_, &scan_);
+    obs_.scan = &scan_;
   }
   if (needs_.reference_obstacles) {
     reference_ = ReferenceObstacles(world_, needs_.reference_radius);

@@ -79,6 +79,8 @@ class EpisodeStepper {
   EpisodeResult result_;
   std::unique_ptr<CameraRenderer> renderer_;
   CameraFrame frame_;
+  std::unique_ptr<LaserScanner> laser_;
+  LaserScan scan_;
   Observation obs_;
   std::vector<Shape> reference_;
   std::vector<double> wall_ms_, cpu_ms_;
