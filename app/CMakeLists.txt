@@ -7,6 +7,7 @@ add_library(povbench_app
   import_command.cc
   interrupt.cc
   merge_command.cc
+  output_path.cc
   planners_command.cc
   plugins.cc
   power_command.cc

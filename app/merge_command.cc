@@ -1,8 +1,12 @@
 #include <cstdio>
-#include <set>
+#include <filesystem>
+#include <map>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/output_path.h"
+#include "common/input_error.h"
+#include "common/output_lock.h"
 #include "report/report.h"
 
 namespace povbench {
@@ -14,6 +18,17 @@ int RunMergeCommand(const std::vector<std::string>& argv) {
     args.Fail("arguments",
               "usage: povbench merge --out R.json A.json B.json...");
   }
+  CheckOutputPath(*out, args.positional());
+  const std::vector<std::string>& files = args.positional();
+  for (size_t i = 0; i < files.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      std::error_code error;
+      if (std::filesystem::equivalent(files[i], files[j], error)) {
+        args.Fail("arguments", files[i] + " is given twice");
+      }
+    }
+  }
+  const OutputLock lock(*out, "povbench merge");
   std::vector<Report> parts;
   for (const std::string& f : args.positional()) {
     parts.push_back(ReadReport(f));
@@ -22,14 +37,26 @@ int RunMergeCommand(const std::vector<std::string>& argv) {
   Report merged;
   merged.context = parts[0].context;
   merged.context.erase("shard");
-  std::set<std::string> keys;
+  // Each episode's first copy and the file it came from: a second copy is
+  // dropped when identical (shards that overlap), refused when not.
+  std::map<std::string, std::pair<nlohmann::json, size_t>> seen;
   for (size_t i = 0; i < parts.size(); ++i) {
-    ExpectSameRun(parts[i], fingerprint, args.positional()[i],
+    const std::string& file = args.positional()[i];
+    ExpectSameRun(parts[i], fingerprint, file,
                   "only shards of one run merge (the first was " +
                       args.positional()[0] + ")");
-    for (const EpisodeResult& e : parts[i].episodes) {
-      if (keys.insert(EpisodeKey(e)).second) {
+    for (size_t k = 0; k < parts[i].episodes.size(); ++k) {
+      const EpisodeResult& e = parts[i].episodes[k];
+      nlohmann::json copy = ToJson(e);
+      const auto [it, first] =
+          seen.try_emplace(EpisodeKey(e), std::move(copy), i);
+      if (first) {
         merged.episodes.push_back(e);
+      } else if (it->second.first != ToJson(e)) {
+        throw InputError(file, "episodes[" + std::to_string(k) + "]",
+                         "episode " + EpisodeKey(e) + " differs from its " +
+                             "copy in " + args.positional()[it->second.second] +
+                             "; merge shards of one run, each once");
       }
     }
   }

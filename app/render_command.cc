@@ -244,8 +244,32 @@ void Write(const std::string& path, const cv::Mat& image) {
   if (p.has_parent_path()) {
     std::filesystem::create_directories(p.parent_path(), error);
   }
-  if (!cv::imwrite(path, image)) {
+  bool written = false;
+  try {
+    written = cv::imwrite(path, image);
+  } catch (const cv::Exception&) {  // OpenCV's internals are no one's news.
+  }
+  if (!written) {
     throw InputError(path, "", "cannot write image");
+  }
+}
+
+// Refuses an --out that cannot be written before any episode is replayed:
+// a directory, or an extension OpenCV cannot encode (for a video, one of
+// the containers its FFmpeg backend writes mp4v into).
+void CheckOut(const CliArgs& args, const std::string& out, bool video) {
+  std::error_code error;
+  if (std::filesystem::is_directory(out, error)) {
+    args.Fail("--out", out + " is a directory; give a file name");
+  }
+  const std::string ext = std::filesystem::path(out).extension().string();
+  const bool known =
+      video ? (ext == ".mp4" || ext == ".avi" || ext == ".mkv" || ext == ".mov")
+            : !ext.empty() && cv::haveImageWriter(out);
+  if (!known) {
+    args.Fail("--out",
+              "cannot write \"" + ext + "\" files; use " +
+                  (video ? ".mp4, .avi, .mkv or .mov" : ".png or .jpg"));
   }
 }
 
@@ -303,7 +327,8 @@ size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
   for (size_t t = 0; t < ticks; ++t) {
     const cv::Mat frame = VideoFrame(renderer, replays, t, dt, scale);
     if (!writer.isOpened()) {
-      writer.open(out, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+      writer.open(out, cv::CAP_FFMPEG,
+                  cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
                   frame.size());
       if (!writer.isOpened()) {
         throw InputError(out, "", "cannot open the video writer (mp4v)");
@@ -333,6 +358,10 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
   }
   const std::string what = args.positional()[0];
   const std::string out = *args.Value("out");
+  CheckOut(args, out, what == "video");
+  if (args.IntOr("tick", 0) < 0) {
+    args.Fail("--tick", "must be >= 0");
+  }
   if (what == "scenario") {
     return RenderScenario(args, out);
   }

@@ -1,9 +1,14 @@
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/output_path.h"
 #include "app/plugins.h"
 #include "app/progress.h"
 #include "app/suite_changes.h"
@@ -11,6 +16,7 @@
 #include "engine/suite.h"
 #include "report/table.h"
 #include "world/sensors/sensor_specs.h"
+#include <pthread.h>
 
 namespace povbench {
 
@@ -45,39 +51,118 @@ void ParseShard(const CliArgs& args, int* shard, int* shards) {
   *shards = n;
 }
 
+// A seed option (`--seed`, `--perturbation-seed`): a number >= 0, or
+// nullopt when absent.
+std::optional<uint64_t> ReadSeed(const CliArgs& args, const std::string& name) {
+  if (!args.Has(name)) {
+    return std::nullopt;
+  }
+  const int seed = args.IntOr(name, 0);
+  if (seed < 0) {
+    args.Fail("--" + name, "must be >= 0");
+  }
+  return static_cast<uint64_t>(seed);
+}
+
+// --planners a,b: at least one name, each once (a name given twice would
+// run and store its episodes twice).
+std::vector<std::string> ReadPlannerNames(const CliArgs& args) {
+  std::vector<std::string> names = args.List("planners");
+  if (names.empty()) {
+    args.Fail("--planners", "expected a comma-separated list of planners");
+  }
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (std::find(names.begin(), names.begin() + i, names[i]) !=
+        names.begin() + i) {
+      args.Fail("--planners", "\"" + names[i] + "\" is named twice");
+    }
+  }
+  return names;
+}
+
+// More pairs than a scenario may ask for (world/scenario/) is refused
+// before any pair is drawn.
+constexpr int kMaxPairs = 100000;
+
 SuiteChanges ReadChanges(const CliArgs& args) {
   SuiteChanges changes;
   if (args.Has("planners")) {
-    changes.planners = args.List("planners");
+    changes.planners = ReadPlannerNames(args);
   }
   changes.pairs = args.IntOr("pairs", 0);
-  if (args.Has("pairs") && changes.pairs < 1) {
-    args.Fail("--pairs", "must be >= 1");
+  if (args.Has("pairs") && (changes.pairs < 1 || changes.pairs > kMaxPairs)) {
+    args.Fail("--pairs",
+              "must be within [1, " + std::to_string(kMaxPairs) + "]");
   }
-  if (args.Has("seed")) {
-    const int seed = args.IntOr("seed", 0);
-    if (seed < 0) {
-      args.Fail("--seed", "must be >= 0");
-    }
-    changes.seed = static_cast<uint64_t>(seed);
-  }
+  changes.seed = ReadSeed(args, "seed");
   changes.repeats = args.IntOr("repeats", 0);
   if (args.Has("repeats") && (changes.repeats < 1 || changes.repeats > 1000)) {
     args.Fail("--repeats", "must be within [1, 1000]");
   }
-  if (args.Has("perturbation-seed")) {
-    const int seed = args.IntOr("perturbation-seed", 0);
-    if (seed < 0) {
-      args.Fail("--perturbation-seed", "must be >= 0");
-    }
-    changes.perturbation_seed = static_cast<uint64_t>(seed);
-  }
+  changes.perturbation_seed = ReadSeed(args, "perturbation-seed");
   if (args.Has("segmentation")) {
     changes.segmentation =
         ParseSegmentationSpec(*args.Value("segmentation"), "--segmentation");
   }
   changes.record_trajectories = args.Has("trajectories");
   return changes;
+}
+
+// --isolate none|plugins|all (engine/episode_worker.h).
+Isolation ReadIsolation(const CliArgs& args) {
+  const std::string value = args.ValueOr("isolate", "plugins");
+  if (value == "none") {
+    return Isolation::kNone;
+  }
+  if (value == "plugins") {
+    return Isolation::kPlugins;
+  }
+  if (value != "all") {
+    args.Fail("--isolate",
+              "expected none, plugins or all, got \"" + value + "\"");
+  }
+  return Isolation::kAll;
+}
+
+// While a run is in progress, a planner in povbench's own process (--isolate
+// none) that calls exit() would end povbench with the planner's status
+// (0: a green CI) and a report lacking episodes. The exit handler turns that
+// into status 3. Process-wide by nature (exit() is), hence static; a forked
+// worker clears it, since its exit is its parent's to judge.
+std::atomic<bool>& RunInProgress() {
+  static std::atomic<bool> in_progress{false};
+  return in_progress;
+}
+
+// Arms the exit handler for its lifetime (a run that throws disarms it).
+class ExitGuard {
+ public:
+  ExitGuard() {
+    Install();
+    RunInProgress().store(true);
+  }
+  ~ExitGuard() { RunInProgress().store(false); }
+
+ private:
+  static void Install();
+};
+
+void ExitGuard::Install() {
+  static const bool installed = [] {
+    std::atexit([] {
+      if (RunInProgress().load()) {
+        std::fputs(
+            "povbench: internal error: a planner ended the process (exit()) "
+            "during the run; the report lacks episodes: `--resume` runs them, "
+            "`--isolate plugins` keeps such a planner in a worker\n",
+            stderr);
+        std::_Exit(3);
+      }
+    });
+    ::pthread_atfork(nullptr, nullptr, [] { RunInProgress().store(false); });
+    return true;
+  }();
+  (void)installed;
 }
 
 RunOptions ReadOptions(const CliArgs& args, const std::string& command,
@@ -90,6 +175,7 @@ RunOptions ReadOptions(const CliArgs& args, const std::string& command,
     args.Fail("--jobs", "must be >= 1");
   }
   ParseShard(args, &options.shard, &options.shards);
+  options.isolate = ReadIsolation(args);
   options.resume = args.Has("resume");
   options.command = JoinArgs(command, argv);
   return options;
@@ -116,6 +202,7 @@ int Run(const std::string& command, const std::vector<std::string>& argv,
                       {"perturbation-seed"},
                       {"segmentation"},
                       {"shard"},
+                      {"isolate"},
                       {"resume", false},
                       {"plugin", true, true},
                       {"trajectories", false},
@@ -135,12 +222,23 @@ int Run(const std::string& command, const std::vector<std::string>& argv,
   Suite suite = CombineSuites(std::move(suites));
   ApplyChanges(ReadChanges(args), &suite);
   RunOptions options = ReadOptions(args, command, argv, default_out);
+  std::vector<std::string> inputs = files;
+  for (const SuiteScenario& s : suite.scenarios) {
+    inputs.push_back(s.path);
+  }
+  for (const std::string& p : args.Values("plugin")) {
+    inputs.push_back(p);
+  }
+  CheckOutputPath(options.out, inputs);
   const bool quiet = args.Has("quiet");
   ProgressBar bar(quiet ? ProgressBar::Mode::kQuiet : ProgressBar::ForStderr());
   options.on_progress = [&bar](const RunProgress& p) { bar.Show(p); };
 
   const InterruptWatch interrupt;
-  const RunResult result = RunSuite(suite, options, interrupt.cancelled());
+  const RunResult result = [&] {
+    const ExitGuard guard;
+    return RunSuite(suite, options, interrupt.cancelled());
+  }();
   if (!quiet) {
     PrintSummary(result, suite);
   }
@@ -154,6 +252,13 @@ int Run(const std::string& command, const std::vector<std::string>& argv,
                  "povbench: interrupted; `--resume` with the same --out "
                  "runs what is left\n");
     return kInterrupted;
+  }
+  if (result.missing > 0) {
+    std::fprintf(stderr,
+                 "povbench: internal error: the report lacks %d of the %d "
+                 "episodes asked for\n",
+                 result.missing, result.planned);
+    return 3;
   }
   return 0;
 }

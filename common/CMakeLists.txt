@@ -4,7 +4,9 @@
 add_library(povbench_common
   fixed_text.cc
   input_error.cc
+  json_guard.cc
   json_node.cc
+  output_lock.cc
   read_file.cc
   random.cc)
 target_include_directories(povbench_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/input_error.h"
+#include "common/json_guard.h"
 #include "common/read_file.h"
 
 namespace povbench {
@@ -27,6 +28,9 @@ std::string LineColumn(const std::string& text, size_t byte) {
 }  // namespace
 
 nlohmann::json ParseJsonText(const std::string& text, const std::string& file) {
+  if (const auto problem = FindJsonStructureProblem(text)) {
+    throw InputError(file, LineColumn(text, problem->byte), problem->problem);
+  }
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -50,8 +54,8 @@ nlohmann::json ParseJsonText(const std::string& text, const std::string& file) {
   }
 }
 
-nlohmann::json ParseJsonFile(const std::string& file) {
-  return ParseJsonText(ReadFile(file), file);
+nlohmann::json ParseJsonFile(const std::string& file, size_t max_bytes) {
+  return ParseJsonText(ReadFile(file, max_bytes), file);
 }
 
 JsonNode::JsonNode(const nlohmann::json& value, std::string file,

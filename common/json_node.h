@@ -8,11 +8,16 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "common/read_file.h"
+
 namespace povbench {
 
-// Reads a JSON file into a document, turning a syntax error into an
-// InputError that names the file, the line and the column.
-nlohmann::json ParseJsonFile(const std::string& file);
+// Reads a JSON file (at most `max_bytes`, common/read_file.h) into a
+// document, turning a syntax error, nesting deeper than kMaxJsonDepth or a
+// duplicate key (common/json_guard.h) into an InputError that names the
+// file, the line and the column.
+nlohmann::json ParseJsonFile(const std::string& file,
+                             size_t max_bytes = kMaxInputFileBytes);
 nlohmann::json ParseJsonText(const std::string& text, const std::string& file);
 
 // A strict, path-tracking view of one value inside a JSON document: every

@@ -5,6 +5,7 @@
 add_library(povbench_engine
   episode.cc
   episode_meter.cc
+  episode_worker.cc
   journal.cc
   machine_speed.cc
   perturbation.cc

@@ -1,7 +1,9 @@
 #include "engine/episode.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -13,6 +15,14 @@
 namespace povbench {
 
 namespace {
+
+using WallClock = std::chrono::steady_clock;
+
+std::string FormatSeconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g s", s);
+  return text;
+}
 
 // Reference geometry for planners that ask for it, in the body frame.
 std::vector<Shape> ReferenceObstacles(const World& world, double radius) {
@@ -43,6 +53,17 @@ std::optional<std::string> CheckAction(const Action& a, const RobotSpec& r) {
 }
 
 }  // namespace
+
+std::string CallLimitReason(const WallLimits& limits, double took_s) {
+  std::string took = took_s > 0.0 ? std::to_string(took_s) + " s" : "longer";
+  return "a planner call took " + took +
+         ", beyond limits.call_s = " + FormatSeconds(limits.call_s);
+}
+
+std::string EpisodeLimitReason(const WallLimits& limits) {
+  return "the episode ran beyond limits.episode_s = " +
+         FormatSeconds(limits.episode_s) + " of wall-clock time";
+}
 
 EpisodeResult UnstartedEpisode(const EpisodeSetup& setup) {
   EpisodeResult result;
@@ -91,10 +112,16 @@ class EpisodeRun {
   }
 
   EpisodeResult Run() {
+    const WallClock::time_point began = WallClock::now();
     while (!done_) {
       if (setup_.cancel != nullptr &&
           setup_.cancel->load(std::memory_order_relaxed)) {
         Finish(Outcome::kTimeout, "cancelled");
+        break;
+      }
+      if (std::chrono::duration<double>(WallClock::now() - began).count() >
+          setup_.limits.episode_s) {
+        Finish(Outcome::kPlannerTimeout, EpisodeLimitReason(setup_.limits));
         break;
       }
       if (world_.steps() % steps_per_tick_ == 0 && !ControlTick()) {
@@ -154,6 +181,14 @@ class EpisodeRun {
       return false;
     }
     ++result_.actions;
+    if (setup_.on_act) {
+      setup_.on_act();
+    }
+    if (wall_ms_.back() > 1e3 * setup_.limits.call_s) {
+      Finish(Outcome::kPlannerTimeout,
+             CallLimitReason(setup_.limits, wall_ms_.back() / 1e3));
+      return false;
+    }
     if (auto why = CheckAction(action_, obs_.robot)) {
       Finish(Outcome::kPlannerError, *why);
       return false;

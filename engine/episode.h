@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/perturbation.h"
+#include "engine/wall_limits.h"
 #include "planners/api/planner.h"
 #include "report/episode_result.h"
 #include "world/scenario/scenario.h"
@@ -35,6 +36,12 @@ struct EpisodeSetup {
   bool record_trajectory = false;
   // Stops the episode early (its result is then discarded by the run).
   const std::atomic<bool>* cancel = nullptr;
+  // Wall-clock limits (the suite's `limits`); passing one ends the episode
+  // as planner_timeout.
+  WallLimits limits;
+  // Called after every planner call returns: the isolating worker's
+  // heartbeat (engine/episode_worker.h). Optional.
+  std::function<void()> on_act;
 };
 
 // Called at every control tick when set (for renders and videos), after
@@ -59,6 +66,10 @@ using TickCallback = std::function<void(const TickView&)>;
 // measured around the planner call alone.
 // The result of an episode before it starts: its key and reference length.
 EpisodeResult UnstartedEpisode(const EpisodeSetup& setup);
+
+// The reasons of planner_timeout episodes (`took_s` <= 0: still running).
+std::string CallLimitReason(const WallLimits& limits, double took_s);
+std::string EpisodeLimitReason(const WallLimits& limits);
 
 EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
                          const TickCallback& on_tick = nullptr);

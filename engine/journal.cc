@@ -1,9 +1,12 @@
 #include "engine/journal.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <set>
 
 #include "common/input_error.h"
+#include "common/json_node.h"
 #include "report/report.h"
 
 namespace povbench {
@@ -31,6 +34,11 @@ void Journal::Append(const EpisodeResult& episode) {
               .dump()
        << "\n";
   out_.flush();
+  if (!out_) {
+    throw InputError(
+        path_, "",
+        std::string("cannot append to the journal: ") + std::strerror(errno));
+  }
 }
 
 void Journal::Remove() {
@@ -39,7 +47,8 @@ void Journal::Remove() {
 }
 
 std::vector<EpisodeResult> FinishedEpisodes(const std::string& report_path,
-                                            const std::string& fingerprint) {
+                                            const std::string& fingerprint,
+                                            const std::string& shard) {
   std::vector<EpisodeResult> done;
   std::set<std::string> keys;
   auto keep = [&](EpisodeResult e) {
@@ -51,6 +60,12 @@ std::vector<EpisodeResult> FinishedEpisodes(const std::string& report_path,
     const Report previous = ReadReport(report_path);
     ExpectSameRun(previous, fingerprint, report_path,
                   "start afresh or write the report elsewhere");
+    const std::string was = previous.context.value("shard", "1/1");
+    if (was != shard) {
+      throw InputError(report_path, "context.shard",
+                       "holds shard " + was + ", not " + shard +
+                           "; resume each shard into its own --out");
+    }
     for (const EpisodeResult& e : previous.episodes) {
       keep(e);
     }
@@ -59,7 +74,7 @@ std::vector<EpisodeResult> FinishedEpisodes(const std::string& report_path,
   std::string line;
   while (std::getline(journal, line)) {
     try {
-      const nlohmann::json j = nlohmann::json::parse(line);
+      const nlohmann::json j = ParseJsonText(line, JournalPath(report_path));
       if (j.value("run_fingerprint", "") == fingerprint) {
         keep(EpisodeResultFromJson(j["episode"]));
       }

@@ -32,8 +32,9 @@ class Journal {
 // The episodes a run with `fingerprint` finished before, from the report at
 // `report_path` and its journal (a line cut short by a kill is skipped: that
 // episode runs again). Throws InputError when the report was made by
-// another suite or other options.
+// another suite or other options, or as another shard (`shard`, "i/N").
 std::vector<EpisodeResult> FinishedEpisodes(const std::string& report_path,
-                                            const std::string& fingerprint);
+                                            const std::string& fingerprint,
+                                            const std::string& shard);
 
 }  // namespace povbench

@@ -54,6 +54,7 @@ EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,
                                 static_cast<uint64_t>(repeat)});
   }
   setup.record_trajectory = suite.record_trajectories;
+  setup.limits = suite.limits;
   return setup;
 }
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/input_error.h"
+#include "common/output_lock.h"
 #include "engine/episode.h"
 #include "engine/journal.h"
 #include "engine/machine_speed.h"
@@ -104,11 +105,9 @@ std::vector<Task> PlanTasks(const Suite& suite,
 
 // One episode with a fresh planner; a planner that cannot even be made
 // fails its own episode.
-EpisodeResult RunTask(const Suite& suite, const PreparedScenario& ps,
-                      const Task& t, const std::atomic<bool>& cancel) {
-  const PlannerVariant& variant = suite.planners[t.variant];
-  EpisodeSetup setup = MakeEpisodeSetup(suite, ps, t.pair, t.repeat, variant);
-  setup.cancel = &cancel;
+EpisodeResult RunInProcess(const EpisodeSetup& setup,
+                           const PlannerVariant& variant,
+                           const PreparedScenario& ps) {
   try {
     std::unique_ptr<Planner> planner =
         variant.info->create(variant.values, MakePlannerContext(ps.scenario));
@@ -119,6 +118,31 @@ EpisodeResult RunTask(const Suite& suite, const PreparedScenario& ps,
     episode.reason = std::string("the planner could not be made: ") + e.what();
     return episode;
   }
+}
+
+bool Isolated(const PlannerVariant& variant, Isolation isolate) {
+  return isolate == Isolation::kAll ||
+         (isolate == Isolation::kPlugins && variant.info->origin != "built-in");
+}
+
+EpisodeResult RunTask(const Suite& suite, const PreparedScenario& ps,
+                      const Task& t, Isolation isolate,
+                      const std::atomic<bool>& cancel) {
+  const PlannerVariant& variant = suite.planners[t.variant];
+  EpisodeSetup setup = MakeEpisodeSetup(suite, ps, t.pair, t.repeat, variant);
+  setup.cancel = &cancel;
+  if (!Isolated(variant, isolate)) {
+    return RunInProcess(setup, variant, ps);
+  }
+  return RunEpisodeInWorker(
+      UnstartedEpisode(setup), setup.limits,
+      [&](const std::function<void()>& heartbeat) {
+        EpisodeSetup in_worker = setup;
+        in_worker.cancel = nullptr;  // The parent kills the worker instead.
+        in_worker.on_act = heartbeat;
+        return RunInProcess(in_worker, variant, ps);
+      },
+      cancel);
 }
 
 // The finished episodes, the report on disk and the journal, shared by the
@@ -143,6 +167,40 @@ class Collector {
 
   void Add(EpisodeResult episode, double workload_ms) {
     std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      AddLocked(std::move(episode), workload_ms);
+    } catch (const InputError& e) {  // A full disk, say: stop the run.
+      if (!write_error_) {
+        write_error_ = std::make_unique<InputError>(e);
+      }
+    }
+  }
+
+  // The first report or journal write that failed; the run then stops.
+  const InputError* write_error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return write_error_.get();
+  }
+
+  void Finish() {
+    Notify(true);
+    if (!write_error_) {
+      Write();
+    }
+    if (write_error_) {
+      throw *write_error_;
+    }
+    if (journal_ && !result_->interrupted) {
+      journal_->Remove();
+    }
+    context_["machine_speed_ms"] = MachineSpeedMs();
+    result_->report.context = context_;
+    result_->report.episodes = std::move(finished_);
+    Summarize(&result_->report);
+  }
+
+ private:
+  void AddLocked(EpisodeResult episode, double workload_ms) {
     workload_ms_.push_back(workload_ms);
     journal_->Append(episode);
     successes_ += episode.success();
@@ -159,19 +217,6 @@ class Collector {
     }
   }
 
-  void Finish() {
-    Notify(true);
-    Write();
-    if (journal_ && !result_->interrupted) {
-      journal_->Remove();
-    }
-    context_["machine_speed_ms"] = MachineSpeedMs();
-    result_->report.context = context_;
-    result_->report.episodes = std::move(finished_);
-    Summarize(&result_->report);
-  }
-
- private:
   void Notify(bool finished) const {
     if (options_.on_progress) {
       options_.on_progress({result_->planned, result_->skipped + result_->ran,
@@ -208,6 +253,7 @@ class Collector {
   std::vector<EpisodeResult> finished_;
   RunResult* result_;
   std::unique_ptr<Journal> journal_;
+  std::unique_ptr<InputError> write_error_;
   std::mutex mutex_;
   int successes_ = 0;
   Clock::time_point last_write_ = Clock::now();
@@ -222,9 +268,11 @@ RunResult RunSuite(const Suite& suite, const RunOptions& options,
   nlohmann::json context = BuildContext(suite, options.command);
   context["shard"] =
       std::to_string(options.shard + 1) + "/" + std::to_string(options.shards);
+  const OutputLock lock(options.out, options.command);
   std::vector<EpisodeResult> previous;
   if (options.resume) {
-    previous = FinishedEpisodes(options.out, context["run_fingerprint"]);
+    previous = FinishedEpisodes(options.out, context["run_fingerprint"],
+                                context["shard"]);
   }
   std::set<std::string> done;
   for (const EpisodeResult& e : previous) {
@@ -249,16 +297,17 @@ RunResult RunSuite(const Suite& suite, const RunOptions& options,
       tasks.size(), jobs,
       [&](size_t i) {
         const double workload_ms = TimeFixedWorkloadMs(1);
-        EpisodeResult episode =
-            RunTask(suite, scenarios[tasks[i].scenario], tasks[i], cancel);
+        EpisodeResult episode = RunTask(suite, scenarios[tasks[i].scenario],
+                                        tasks[i], options.isolate, cancel);
         if (!cancel.load()) {  // Cut short: not a result.
           collector.Add(std::move(episode), workload_ms);
         }
       },
-      [&] { return cancel.load(); });
+      [&] { return cancel.load() || collector.write_error() != nullptr; });
   result.interrupted =
       cancel.load() && result.ran + result.skipped < result.planned;
   collector.Finish();
+  result.missing = result.planned - result.ran - result.skipped;
   result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "engine/episode_worker.h"
 #include "engine/suite.h"
 #include "report/report.h"
 
@@ -26,7 +27,10 @@ struct RunOptions {
   int shard = 0;  // 0-based.
   int shards = 1;
   bool resume = false;  // Skip the episodes `out` and its journal hold.
-  std::string command;  // The command line, for provenance.
+  // Which planners' episodes run in worker processes: by default those
+  // not built in (plugins), whose crashes must not take the run down.
+  Isolation isolate = Isolation::kPlugins;
+  std::string command;           // The command line, for provenance.
   ProgressCallback on_progress;  // Called under the run's lock; optional.
 };
 
@@ -36,6 +40,9 @@ struct RunResult {
   int skipped = 0;  // Episodes found done (resume).
   int planned = 0;  // Episodes of this shard.
   bool interrupted = false;
+  // Asked for but not in the report (0 unless interrupted): a run with
+  // missing episodes must never look like a finished one.
+  int missing = 0;
   double wall_s = 0.0;
   double simulated_s = 0.0;  // Sum of the episodes' simulated time.
 };
@@ -47,7 +54,10 @@ struct RunResult {
 // `out` is rewritten atomically as episodes finish (after the first, then
 // at most twice a second) and at the end, and every finished episode is
 // also appended to its journal at once (engine/journal.h), so a kill loses
-// nothing that finished. `cancel` stops the run early (Ctrl-C).
+// nothing that finished. `cancel` stops the run early (Ctrl-C). The run
+// holds a lock on `out` (common/output_lock.h) throughout; a report that
+// cannot be written stops the run with an InputError once the episodes
+// under way have reached the journal.
 RunResult RunSuite(const Suite& suite, const RunOptions& options,
                    const std::atomic<bool>& cancel);
 

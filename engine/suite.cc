@@ -40,9 +40,10 @@ nlohmann::json LoadScenarioDocument(const std::string& path,
                                     const nlohmann::json& overrides,
                                     const std::string& suite_file,
                                     const std::string& place) {
-  if (!std::filesystem::exists(path)) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error) && !error) {
     throw InputError(suite_file, place, "scenario file not found: " + path);
-  }
+  }  // Other errors (a symlink loop) are the reader's, naming the file.
   nlohmann::json doc = ApplyOverrides(ParseJsonFile(path), overrides);
   // Validate now, so a bad scenario fails before any episode runs.
   ParseScenario(doc, path);
@@ -119,6 +120,26 @@ Suite BareScenarioSuite(const nlohmann::json& doc, const std::string& file,
   return suite;
 }
 
+// `"limits": {"call_s": 30, "episode_s": 3600, "worker_memory_mb": 0}`.
+WallLimits ParseLimits(const JsonNode& node) {
+  node.ExpectOnlyKeys({"call_s", "episode_s", "worker_memory_mb"});
+  WallLimits limits;
+  limits.call_s = node.NumberOr("call_s", limits.call_s);
+  limits.episode_s = node.NumberOr("episode_s", limits.episode_s);
+  limits.worker_memory_mb =
+      node.NumberOr("worker_memory_mb", limits.worker_memory_mb);
+  if (limits.call_s <= 0.0) {
+    node.At("call_s").Fail("must be > 0");
+  }
+  if (limits.episode_s <= 0.0) {
+    node.At("episode_s").Fail("must be > 0");
+  }
+  if (limits.worker_memory_mb < 0.0) {
+    node.At("worker_memory_mb").Fail("must be >= 0 (0: no limit)");
+  }
+  return limits;
+}
+
 void ReadRunOptions(const JsonNode& root, Suite* suite) {
   if (root.Has("overrides")) {
     root.At("overrides").ExpectObject();
@@ -140,6 +161,9 @@ void ReadRunOptions(const JsonNode& root, Suite* suite) {
       root.At("seed").Fail("must be >= 0");
     }
     suite->seed = static_cast<uint64_t>(seed);
+  }
+  if (root.Has("limits")) {
+    suite->limits = ParseLimits(root.At("limits"));
   }
   suite->record_trajectories = root.BoolOr("record_trajectories", false);
   if (root.Has("segmentation")) {
@@ -251,7 +275,8 @@ Suite ParseSuiteOrScenario(const nlohmann::json& doc, const std::string& file,
   }
   root.ExpectOnlyKeys({"schema", "name", "description", "scenarios", "planners",
                        "segmentation", "odometry", "overrides", "seed",
-                       "record_trajectories", "repeats", "perturbation"});
+                       "record_trajectories", "repeats", "perturbation",
+                       "limits"});
   suite.name = root.At("name").String();
   suite.description = root.StringOr("description", "");
   ReadRunOptions(root, &suite);

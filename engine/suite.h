@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/perturbation.h"
+#include "engine/wall_limits.h"
 #include "planners/registry/registry.h"
 #include "world/sensors/odometry.h"
 #include "world/sensors/segmentation.h"
@@ -42,6 +43,7 @@ struct Suite {
   SegmentationSpec segmentation;
   OdometrySpec odometry;
   PerturbationSpec perturbation;  // For scenarios that run repeats.
+  WallLimits limits;              // The watchdogs (`limits`).
   nlohmann::json overrides = nlohmann::json::object();
   uint64_t seed = 0;  // Mixed into pair draws and episode streams; 0 = as is.
   bool record_trajectories = false;

@@ -23,13 +23,16 @@ const char* OutcomeName(Outcome outcome) {
       return "stuck";
     case Outcome::kPlannerError:
       return "planner_error";
+    case Outcome::kPlannerTimeout:
+      return "planner_timeout";
   }
   return "?";
 }
 
 Outcome OutcomeFromName(const std::string& name) {
-  for (Outcome o : {Outcome::kSuccess, Outcome::kCollision, Outcome::kTimeout,
-                    Outcome::kStuck, Outcome::kPlannerError}) {
+  for (Outcome o :
+       {Outcome::kSuccess, Outcome::kCollision, Outcome::kTimeout,
+        Outcome::kStuck, Outcome::kPlannerError, Outcome::kPlannerTimeout}) {
     if (name == OutcomeName(o)) {
       return o;
     }

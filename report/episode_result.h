@@ -10,7 +10,14 @@
 namespace povbench {
 
 // How an episode ended (docs/formats.md, episodes).
-enum class Outcome { kSuccess, kCollision, kTimeout, kStuck, kPlannerError };
+enum class Outcome {
+  kSuccess,
+  kCollision,
+  kTimeout,
+  kStuck,
+  kPlannerError,
+  kPlannerTimeout  // A wall-clock limit (the suite's `limits`) was passed.
+};
 
 const char* OutcomeName(Outcome outcome);
 // Throws std::invalid_argument for an unknown name.

@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -120,7 +122,7 @@ Report ReportFromJson(const nlohmann::json& document, const std::string& file) {
 }
 
 Report ReadReport(const std::string& file) {
-  return ReportFromJson(ParseJsonFile(file), file);
+  return ReportFromJson(ParseJsonFile(file, kMaxReportFileBytes), file);
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
@@ -130,16 +132,25 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     std::filesystem::create_directories(target.parent_path(), error);
   }
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  std::error_code is_dir;
+  if (std::filesystem::is_directory(target, is_dir)) {
+    throw InputError(path, "", "is a directory; give a file name");
+  }
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) {
       throw InputError(path, "",
-                       "cannot write (temporary file " + temporary + ")");
+                       "cannot write (temporary file " + temporary +
+                           "): " + std::strerror(errno));
     }
     out << content;
     out.flush();
     if (!out) {
-      throw InputError(path, "", "cannot write");
+      // A full disk: no half-written temporary is left behind.
+      const std::string why = std::strerror(errno);
+      out.close();
+      std::filesystem::remove(temporary, error);
+      throw InputError(path, "", "cannot write: " + why);
     }
   }
   std::filesystem::rename(temporary, target, error);

@@ -38,6 +38,21 @@ if(POVBENCH_BUILD_TESTS)
   povbench_test_binary(povbench-engine-tests engine)
   povbench_test_binary(povbench-render-tests render povbench_render)
   povbench_test_binary(povbench-app-tests app povbench_app)
+  # Bad inputs and misbehaving planners (docs/reliability.md): plugins that
+  # crash, hang, exit or exhaust memory on purpose, and one whose planner
+  # list is NULL.
+  foreach(plugin misbehaving null_list)
+    add_library(povbench_${plugin}_plugin SHARED
+      reliability/${plugin}_plugin.cc)
+    target_link_libraries(povbench_${plugin}_plugin PRIVATE
+      povbench::plugin_abi)
+  endforeach()
+  povbench_test_binary(povbench-reliability-tests reliability povbench_app)
+  add_dependencies(povbench-reliability-tests povbench_misbehaving_plugin
+    povbench_null_list_plugin)
+  target_compile_definitions(povbench-reliability-tests PRIVATE
+    POVBENCH_MISBEHAVING_PLUGIN_PATH="$<TARGET_FILE:povbench_misbehaving_plugin>"
+    POVBENCH_NULL_LIST_PLUGIN_PATH="$<TARGET_FILE:povbench_null_list_plugin>")
 
   # POVNav's stages again under UBSan (with float division by zero trapped):
   # the POG and the other stages must not divide by zero anywhere. Built

@@ -119,6 +119,19 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
   size_t count = 0;
   const PovbenchPlannerInfo* infos = Symbol<PovbenchPlannersFn>(
       handle, "povbench_plugin_planners", path)(&count);
+  // A plugin that lies about its list must not crash the loader.
+  constexpr size_t kMaxPlannersPerPlugin = 1000;
+  if (count > 0 && infos == nullptr) {
+    throw InputError(
+        path, "povbench_plugin_planners",
+        "returned no list (NULL) for " + std::to_string(count) + " planners");
+  }
+  if (count > kMaxPlannersPerPlugin) {
+    throw InputError(path, "povbench_plugin_planners",
+                     "claims " + std::to_string(count) +
+                         " planners, more than the limit of " +
+                         std::to_string(kMaxPlannersPerPlugin));
+  }
   std::vector<PlannerInfo> out;
   for (size_t i = 0; i < count; ++i) {
     const PovbenchPlannerInfo* c = &infos[i];
@@ -133,6 +146,12 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
     info.description = c->description ? c->description : "";
     info.origin = path;
     info.default_variants = {{info.type}};
+    if (c->param_count > 0 && c->params == nullptr) {
+      throw InputError(path, "povbench_plugin_planners",
+                       "planner " + std::to_string(i) + " returned no " +
+                           "parameter list (NULL) for " +
+                           std::to_string(c->param_count) + " parameters");
+    }
     for (size_t k = 0; k < c->param_count; ++k) {
       const PovbenchParam& p = c->params[k];
       info.params.push_back(ParamSpec::Number(p.name, p.default_value,

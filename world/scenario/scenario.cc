@@ -64,8 +64,12 @@ uint8_t ReadClassId(const JsonNode& node) {
 
 namespace {
 
-// More trials than this per pair is a mistake, not a study.
+// More trials than this per pair is a mistake, not a study; likewise more
+// pairs (the largest study draws 300) and more episodes of one planner in
+// one scenario. Checked here, before a single pair is drawn.
 constexpr int kMaxRepeats = 1000;
+constexpr int kMaxPairs = 100000;
+constexpr int kMaxEpisodesPerPlanner = 1000000;
 
 void ReadEpisodes(const JsonNode& node, EpisodeSpec* e) {
   node.ExpectOnlyKeys({"pairs", "repeats", "seed", "min_distance",
@@ -73,8 +77,9 @@ void ReadEpisodes(const JsonNode& node, EpisodeSpec* e) {
                        "goal_tolerance", "stuck_window", "stuck_progress"});
   if (node.Has("pairs")) {
     e->pairs = node.At("pairs").Int();
-    if (e->pairs < 1) {
-      node.At("pairs").Fail("must be >= 1");
+    if (e->pairs < 1 || e->pairs > kMaxPairs) {
+      node.At("pairs").Fail("must be within [1, " + std::to_string(kMaxPairs) +
+                            "]");
     }
   }
   if (node.Has("repeats")) {
@@ -90,6 +95,10 @@ void ReadEpisodes(const JsonNode& node, EpisodeSpec* e) {
       node.At("seed").Fail("must be >= 0");
     }
     e->seed = static_cast<uint64_t>(seed);
+  }
+  if (static_cast<int64_t>(e->pairs) * e->repeats > kMaxEpisodesPerPlanner) {
+    node.Fail("pairs x repeats is more than " +
+              std::to_string(kMaxEpisodesPerPlanner) + " episodes a planner");
   }
   ReadNonNegative(node, "min_distance", &e->min_distance);
   ReadPositive(node, "max_distance", &e->max_distance);
