@@ -54,8 +54,11 @@ int RunMergeCommand(const std::vector<std::string>& argv) {
         merged.episodes.push_back(e);
       } else if (it->second.first != ToJson(e)) {
         throw InputError(file, "episodes[" + std::to_string(k) + "]",
-                         "episode " + EpisodeKey(e) + " differs from its " +
-                             "copy in " + args.positional()[it->second.second] +
+                         "episode " + e.scenario + ":" +
+                             std::to_string(e.pair) + ":" + e.planner +
+                             " (repeat " + std::to_string(e.repeat) +
+                             ") differs from its " + "copy in " +
+                             args.positional()[it->second.second] +
                              "; merge shards of one run, each once");
       }
     }
