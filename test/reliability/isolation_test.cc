@@ -20,7 +20,8 @@ using ::testing::HasSubstr;
 const std::string kPlugin = POVBENCH_MISBEHAVING_PLUGIN_PATH;
 
 // A suite of one pair of env1 for the given planner entries, with short
-// watchdogs (so the hang costs a second, not the default half minute).
+// watchdogs (so the hang costs seconds, not the default half minute; 3 s: a 1.5
+// GiB memset under a loaded machine must not time out).
 std::string WriteSuite(const std::string& dir, const nlohmann::json& planners,
                        int pairs = 1) {
   const nlohmann::json suite = {
@@ -29,7 +30,7 @@ std::string WriteSuite(const std::string& dir, const nlohmann::json& planners,
       {"scenarios", {testing::SourcePath("scenarios/env1.json")}},
       {"planners", planners},
       {"limits",
-       {{"call_s", 1}, {"episode_s", 20}, {"worker_memory_mb", 1536}}},
+       {{"call_s", 3}, {"episode_s", 30}, {"worker_memory_mb", 1536}}},
       {"overrides",
        {{"episodes",
          {{"pairs", pairs}, {"min_distance", 5}, {"max_distance", 9}}}}}};
@@ -58,7 +59,7 @@ TEST(Isolation, EachMisbehaviourEndsOnlyItsOwnEpisode) {
     planners.push_back(Entry(type));
   }
   planners.push_back(
-      {{"name", "slow"}, {"type", "slow"}, {"params", {{"sleep_ms", 3000}}}});
+      {{"name", "slow"}, {"type", "slow"}, {"params", {{"sleep_ms", 6000}}}});
   planners.push_back({{"name", "dwa-full"}, {"type", "dwa"}});
   const std::string suite = WriteSuite(dir, planners);
   const auto r =
@@ -80,7 +81,7 @@ TEST(Isolation, EachMisbehaviourEndsOnlyItsOwnEpisode) {
   EXPECT_EQ(e.at("exit").outcome, Outcome::kPlannerError);
   EXPECT_THAT(e.at("exit").reason, HasSubstr("exited with status 0"));
   EXPECT_EQ(e.at("hang").outcome, Outcome::kPlannerTimeout);
-  EXPECT_THAT(e.at("hang").reason, HasSubstr("limits.call_s = 1 s"));
+  EXPECT_THAT(e.at("hang").reason, HasSubstr("limits.call_s = 3 s"));
   // Under the worker's 1.5 GiB address space, the allocation fails in the
   // planner, which fails its episode.
   EXPECT_EQ(e.at("huge-alloc").outcome, Outcome::kPlannerError);
