@@ -6,6 +6,7 @@ add_library(povbench_engine
   episode.cc
   episode_stepper.cc
   episode_meter.cc
+  episode_worker.cc
   journal.cc
   machine_speed.cc
   perturbation.cc

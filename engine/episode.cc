@@ -1,5 +1,6 @@
 #include "engine/episode.h"
 
+#include <cstdio>
 #include <exception>
 #include <string>
 
@@ -7,6 +8,27 @@
 #include "engine/episode_stepper.h"
 
 namespace povbench {
+
+namespace {
+
+std::string FormatSeconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g s", s);
+  return text;
+}
+
+}  // namespace
+
+std::string CallLimitReason(const WallLimits& limits, double took_s) {
+  std::string took = took_s > 0.0 ? std::to_string(took_s) + " s" : "longer";
+  return "a planner call took " + took +
+         ", beyond limits.call_s = " + FormatSeconds(limits.call_s);
+}
+
+std::string EpisodeLimitReason(const WallLimits& limits) {
+  return "the episode ran beyond limits.episode_s = " +
+         FormatSeconds(limits.episode_s) + " of wall-clock time";
+}
 
 EpisodeResult UnstartedEpisode(const EpisodeSetup& setup) {
   EpisodeResult result;
@@ -38,6 +60,14 @@ EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
       break;
     } catch (...) {
       episode.EndWithPlannerError("the planner threw a non-standard exception");
+      break;
+    }
+    if (setup.on_act) {
+      setup.on_act();  // The isolating worker's heartbeat.
+    }
+    const double call_s = timer.WallMs() / 1e3;
+    if (call_s > setup.limits.call_s) {
+      episode.EndWithPlannerTimeout(CallLimitReason(setup.limits, call_s));
       break;
     }
     if (!episode.Command(action)) {

@@ -157,6 +157,17 @@ void EpisodeStepper::EndWithPlannerError(std::string reason) {
   Finish(Outcome::kPlannerError, std::move(reason));
 }
 
+void EpisodeStepper::EndWithPlannerTimeout(std::string reason) {
+  ++result_.actions;
+  Finish(Outcome::kPlannerTimeout, std::move(reason));
+}
+
+bool EpisodeStepper::PastWallLimit() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                       began_)
+             .count() > setup_.limits.episode_s;
+}
+
 void EpisodeStepper::RunToNextTick() {
   ++tick_;
   while (!done_) {
@@ -168,6 +179,10 @@ void EpisodeStepper::RunToNextTick() {
     if (!done_ && world_.steps() % steps_per_tick_ == 0) {
       if (Cancelled()) {
         Finish(Outcome::kTimeout, "cancelled");
+        return;
+      }
+      if (PastWallLimit()) {
+        Finish(Outcome::kPlannerTimeout, EpisodeLimitReason(setup_.limits));
         return;
       }
       BeginTick();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,6 +53,9 @@ class EpisodeStepper {
   // end of the episode (success, collision, timeout, stuck, cancelled).
   void RunToNextTick();
   void EndWithPlannerError(std::string reason);
+  // The planner's call ran beyond the suite's limits.call_s: the decision
+  // counts as an action, the episode ends as planner_timeout.
+  void EndWithPlannerTimeout(std::string reason);
 
   // The result so far (the final one once done()).
   EpisodeResult Result() const;
@@ -59,6 +63,8 @@ class EpisodeStepper {
  private:
   void Finish(Outcome outcome, std::string reason);
   bool Cancelled() const;
+  // Beyond the suite's limits.episode_s of wall-clock time.
+  bool PastWallLimit() const;
   void BeginTick();
   void Sense();
   void PhysicsStep();
@@ -89,6 +95,8 @@ class EpisodeStepper {
   Action pending_;  // The command with actuation noise, waiting its latency.
   Action applied_;  // What the wheels do now.
   int delay_steps_ = 0;
+  const std::chrono::steady_clock::time_point began_ =
+      std::chrono::steady_clock::now();
   bool done_ = false;
   int tick_ = 0;
 };
