@@ -2,7 +2,9 @@
 # the progress bar and interrupts. The only folder that knows option names.
 add_library(povbench_app
   cli_args.cc
+  command_spec.cc
   commands.cc
+  data_paths.cc
   gate_command.cc
   import_command.cc
   interrupt.cc

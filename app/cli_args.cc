@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "app/command_spec.h"
 #include "common/input_error.h"
 
 namespace povbench {
@@ -37,7 +38,8 @@ CliArgs::CliArgs(const std::string& command,
         known += (known.empty() ? "--" : ", --") + o.name;
       }
       Fail("--" + name, "unknown option for `povbench " + command_ + "`" +
-                            (known.empty() ? "" : " (known: " + known + ")"));
+                            (known.empty() ? "" : " (known: " + known + ")") +
+                            "; see `povbench help " + command_ + "`");
     }
     if (values_.count(name) && !spec->repeatable) {
       Fail("--" + name, "given twice");
@@ -57,6 +59,13 @@ CliArgs::CliArgs(const std::string& command,
       Fail("--" + name, "needs a value");
     }
   }
+}
+
+CliArgs::CliArgs(const CommandSpec& spec, const std::vector<std::string>& argv)
+    : CliArgs(spec.name, argv, spec.options) {}
+
+void CliArgs::FailUsage(const std::string& problem) const {
+  Fail("arguments", problem + "; see `povbench help " + command_ + "`");
 }
 
 void CliArgs::Fail(const std::string& place, const std::string& problem) const {

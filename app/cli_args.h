@@ -11,16 +11,26 @@ namespace povbench {
 // `--name value` / `--name=value` options and `--flag`s, checked against
 // the options the command declares. Errors are InputErrors naming the
 // option, so main() prints one line and exits 2.
+// An option as a command declares it (app/command_spec.h): what parsing
+// accepts and what help prints.
 struct OptionSpec {
   std::string name;  // Without the dashes.
   bool takes_value = true;
   bool repeatable = false;
+  std::string value_name;    // In help: `--out R.json`.
+  std::string default_text;  // In help: "(default: ...)"; empty: none.
+  std::string help;          // What it does, one sentence or two.
 };
+
+struct CommandSpec;
 
 class CliArgs {
  public:
   CliArgs(const std::string& command, const std::vector<std::string>& argv,
           const std::vector<OptionSpec>& options);
+  // The options of the command's declaration; usage errors point at
+  // `povbench help NAME`.
+  CliArgs(const CommandSpec& spec, const std::vector<std::string>& argv);
 
   const std::vector<std::string>& positional() const { return positional_; }
   bool Has(const std::string& name) const;
@@ -36,6 +46,9 @@ class CliArgs {
 
   [[noreturn]] void Fail(const std::string& place,
                          const std::string& problem) const;
+  // A usage error (missing arguments, a wrong form): the problem, then
+  // where the help is.
+  [[noreturn]] void FailUsage(const std::string& problem) const;
 
  private:
   std::string command_;

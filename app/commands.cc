@@ -12,91 +12,93 @@ namespace {
 
 struct Command {
   std::function<int(const std::vector<std::string>&)> run;
-  std::string summary;
+  std::function<const CommandSpec&()> spec;
 };
 
+// Every command: its function and its declaration (usage, options, help).
 const std::map<std::string, Command>& Commands() {
   static const std::map<std::string, Command> commands = {
-      {"render",
-       {RunRenderCommand,
-        "render map|tick|video R.json --episode SCENARIO:PAIR[:PLANNER] --out "
-        "FILE\n"
-        "      [--planners a,b] [--tick T]; render scenario S.json [--pair K] "
-        "--out F\n"
-        "      maps with trajectories, planning images, episode videos"}},
-      {"run",
-       {RunRunCommand,
-        "run FILE... [--out R.json] [--jobs N] [--planners a,b] [--pairs N]\n"
-        "      [--repeats K] [--seed S] [--perturbation-seed P]\n"
-        "      [--segmentation SPEC] [--shard i/N] [--resume]\n"
-        "      [--plugin lib.so] [--trajectories] [--quiet]\n"
-        "      run suites or scenarios (scenarios alone run every planner)"}},
-      {"gate",
-       {RunGateCommand,
-        "gate --baseline B.json R.json [--rules G.json]\n"
-        "      exit 1 when R regresses against B beyond the rules"}},
-      {"import",
-       {RunImportCommand,
-        "import WORLD.world [--barn] [--path path_N.npy] --out SCENARIO.json\n"
-        "      [--name NAME] [--cylinder-class C] [--box-class C] [--margin "
-        "M]\n"
-        "      a scenario from a Gazebo world's static cylinders and boxes"}},
-      {"merge",
-       {RunMergeCommand, "merge --out R.json A.json B.json...   join shards"}},
-      {"planners",
-       {RunPlannersCommand,
-        "planners [--plugin lib.so] [--json]   planners and their parameters"}},
-      {"power",
-       {RunPowerCommand,
-        "power R.json [--effect D] [--alpha A] [--power P] [--format "
-        "md|csv|json]\n"
-        "      start/goal pairs needed to detect each two planners' "
-        "difference in\n"
-        "      success rate (defaults: observed difference, alpha 0.05 "
-        "two-sided,\n"
-        "      power 0.80): n = ceil(((z(1-A/2) + z(P)) * s_d / effect)^2), "
-        "s_d the\n"
-        "      sd over pairs of the per-pair success-rate differences (paired "
-        "normal\n"
-        "      approximation; K trials a pair); docs/power.md"}},
-      {"table",
-       {RunTableCommand,
-        "table R.json... [--format md|csv|latex] [--layout long|wide]\n"
-        "      comparison tables (several reports side by side)"}},
-      {"view",
-       {RunViewCommand,
-        "view SCENARIO.json (--pose x,y,yaw | --pair K) --out DIR\n      the "
-        "camera's images at a pose or at the start of pair K"}},
+      {"gate", {RunGateCommand, GateCommandSpec}},
+      {"import", {RunImportCommand, ImportCommandSpec}},
+      {"merge", {RunMergeCommand, MergeCommandSpec}},
+      {"planners", {RunPlannersCommand, PlannersCommandSpec}},
+      {"power", {RunPowerCommand, PowerCommandSpec}},
+      {"render", {RunRenderCommand, RenderCommandSpec}},
+      {"run", {RunRunCommand, RunCommandSpec}},
+      {"table", {RunTableCommand, TableCommandSpec}},
+      {"view", {RunViewCommand, ViewCommandSpec}},
   };
   return commands;
 }
 
 void PrintUsage(std::ostream& out) {
-  out << "usage: povbench [COMMAND ...]\n\n"
-         "With no command: the paper suite (scenarios/suites/paper.json),\n"
-         "report to reports/latest.json, table on stdout.\n\ncommands:\n";
+  out << "usage: povbench [RUN OPTIONS]      the paper suite\n"
+         "       povbench COMMAND [ARGS...]\n"
+         "       povbench help [COMMAND]     this help, or a command's\n\n"
+         "With no command, povbench runs the paper suite "
+         "(scenarios/suites/paper.json,\nfound beside the binary's "
+         "installation or repository), writes\nreports/latest.json and "
+         "prints the table; it takes run's options.\n\ncommands:\n";
   for (const auto& [name, command] : Commands()) {
-    out << "  " << command.summary << "\n";
+    const std::string left = "  " + name;
+    out << left << std::string(left.size() < 12 ? 12 - left.size() : 1, ' ')
+        << Wrap(command.spec().summary, 12) << "\n";
   }
+  out << "\n`povbench help COMMAND` or `povbench COMMAND --help` lists a "
+         "command's\noptions with their defaults. Exit status: 0 done, 1 a "
+         "gate failed,\n2 bad input or usage, 3 an internal error, 130 "
+         "interrupted.\n";
+}
+
+const Command& FindCommand(const std::string& name) {
+  const auto it = Commands().find(name);
+  if (it == Commands().end()) {
+    std::string known;
+    for (const auto& [n, c] : Commands()) {
+      known += (known.empty() ? "" : ", ") + n;
+    }
+    throw InputError(
+        "povbench", name,
+        "unknown command (known: " + known + "; see `povbench help`)");
+  }
+  return it->second;
+}
+
+// `povbench help [COMMAND]`.
+int RunHelp(const std::vector<std::string>& args) {
+  if (args.size() > 2) {
+    throw InputError("povbench help", "arguments",
+                     "usage: povbench help [COMMAND]");
+  }
+  if (args.size() == 1) {
+    PrintUsage(std::cout);
+  } else {
+    std::cout << FormatCommandHelp(FindCommand(args[1]).spec());
+  }
+  return 0;
 }
 
 }  // namespace
 
 int RunCommand(const std::vector<std::string>& args) {
-  if (args.empty() || (args[0].rfind("--", 0) == 0 && args[0] != "--help")) {
+  if (!args.empty() && args[0] == "help") {
+    return RunHelp(args);
+  }
+  if (args.empty() || args[0].rfind("--", 0) == 0 || args[0] == "-h") {
     // No command: the main job (options, if any, are run's).
+    if (AsksForHelp(args)) {
+      PrintUsage(std::cout);
+      return 0;
+    }
     return RunMainJob(args);
   }
-  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    PrintUsage(std::cout);
+  const Command& command = FindCommand(args[0]);
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (AsksForHelp(rest)) {
+    std::cout << FormatCommandHelp(command.spec());
     return 0;
   }
-  const auto it = Commands().find(args[0]);
-  if (it == Commands().end()) {
-    throw InputError("povbench", args[0],
-                     "unknown command (see povbench --help)");
-  }
-  return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
+  return command.run(rest);
 }
 
 }  // namespace povbench

@@ -3,13 +3,27 @@
 #include <string>
 #include <vector>
 
+#include "app/command_spec.h"
+
 namespace povbench {
 
 // Dispatches `povbench COMMAND ...`; with no command, the main job.
 int RunCommand(const std::vector<std::string>& args);
 
 // One function per command (one file each: app/COMMAND_command.cc); each
-// takes the arguments after the command's name.
+// takes the arguments after the command's name, and each command declares
+// its usage and options once (its COMMANDCommandSpec), from which both its
+// parsing and its help come.
+
+const CommandSpec& RunCommandSpec();
+const CommandSpec& MergeCommandSpec();
+const CommandSpec& PlannersCommandSpec();
+const CommandSpec& GateCommandSpec();
+const CommandSpec& TableCommandSpec();
+const CommandSpec& PowerCommandSpec();
+const CommandSpec& ImportCommandSpec();
+const CommandSpec& RenderCommandSpec();
+const CommandSpec& ViewCommandSpec();
 
 // `povbench run FILE... [options]`: runs suites or scenarios.
 int RunRunCommand(const std::vector<std::string>& argv);

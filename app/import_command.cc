@@ -78,20 +78,54 @@ std::string SkippedSummary(const GazeboImport& imported) {
 
 }  // namespace
 
+const CommandSpec& ImportCommandSpec() {
+  static const CommandSpec spec{
+      .name = "import",
+      .usage = {"import WORLD.world [--barn] [--path path_N.npy] --out "
+                "SCENARIO.json [OPTIONS]"},
+      .summary =
+          "a scenario from a Gazebo (SDF) world's static cylinders "
+          "and boxes",
+      .details =
+          "With --barn, BARN's start, goal, 1 m success radius and "
+          "100 s limit are added (scenarios/barn/README.md).",
+      .options = {
+          {.name = "out",
+           .value_name = "SCENARIO.json",
+           .help = "the scenario to write (required)"},
+          {.name = "barn",
+           .takes_value = false,
+           .help = "the world is a BARN world: add BARN's pair and limits"},
+          {.name = "path",
+           .value_name = "path_N.npy",
+           .help = "BARN's reference path, for the BARN score (needs --barn)"},
+          {.name = "name",
+           .value_name = "NAME",
+           .default_text = "the world's file name",
+           .help = "the scenario's name"},
+          {.name = "cylinder-class",
+           .value_name = "CLASS",
+           .default_text = "pole",
+           .help = "the semantic class of cylinders"},
+          {.name = "box-class",
+           .value_name = "CLASS",
+           .default_text = "wall",
+           .help = "the semantic class of boxes"},
+          {.name = "margin",
+           .value_name = "M",
+           .default_text = "1.0",
+           .help = "free space kept between the arena's walls and every "
+                   "obstacle, start and goal, in metres"},
+      }};
+  return spec;
+}
+
 int RunImportCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("import", argv,
-                     {{"barn", false},
-                      {"path"},
-                      {"out"},
-                      {"name"},
-                      {"cylinder-class"},
-                      {"box-class"},
-                      {"margin"}});
+  const CliArgs args(ImportCommandSpec(), argv);
   if (args.positional().size() != 1) {
-    args.Fail("arguments",
-              "usage: povbench import WORLD.world [--barn] [--path path_N.npy] "
-              "[--name NAME] [--cylinder-class C] [--box-class C] [--margin M] "
-              "--out SCENARIO.json");
+    args.FailUsage(
+        "usage: povbench import WORLD.world [--barn] [--path path_N.npy] "
+        "--out SCENARIO.json");
   }
   const auto out = args.Value("out");
   if (!out) {

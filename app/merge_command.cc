@@ -7,12 +7,27 @@
 
 namespace povbench {
 
+const CommandSpec& MergeCommandSpec() {
+  static const CommandSpec spec{
+      .name = "merge",
+      .usage = {"merge --out R.json A.json B.json..."},
+      .summary = "join the reports of shards (--shard i/N) of one run",
+      .details =
+          "Only shards of the same run (the same run_fingerprint) "
+          "merge; an episode in several shards counts once.",
+      .options = {
+          {.name = "out",
+           .value_name = "R.json",
+           .help = "the merged report to write (required)"},
+      }};
+  return spec;
+}
+
 int RunMergeCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("merge", argv, {{"out"}});
+  const CliArgs args(MergeCommandSpec(), argv);
   const auto out = args.Value("out");
   if (!out || args.positional().empty()) {
-    args.Fail("arguments",
-              "usage: povbench merge --out R.json A.json B.json...");
+    args.FailUsage("usage: povbench merge --out R.json A.json B.json...");
   }
   std::vector<Report> parts;
   for (const std::string& f : args.positional()) {

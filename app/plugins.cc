@@ -2,6 +2,13 @@
 
 namespace povbench {
 
+OptionSpec PluginOption() {
+  return {.name = "plugin",
+          .repeatable = true,
+          .value_name = "LIB.so",
+          .help = "load the planner types of a plugin (docs/planners.md)"};
+}
+
 PlannerRegistry RegistryWithPlugins(const CliArgs& args) {
   PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   for (const std::string& plugin : args.Values("plugin")) {

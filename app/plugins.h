@@ -5,6 +5,9 @@
 
 namespace povbench {
 
+// `--plugin lib.so`, as every command that loads planners declares it.
+OptionSpec PluginOption();
+
 // The built-in planners and those of every `--plugin lib.so` given.
 PlannerRegistry RegistryWithPlugins(const CliArgs& args);
 

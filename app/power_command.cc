@@ -61,13 +61,45 @@ PowerFormat ParsePowerFormat(const CliArgs& args) {
 
 }  // namespace
 
+const CommandSpec& PowerCommandSpec() {
+  static const CommandSpec spec{
+      .name = "power",
+      .usage = {"power R.json [--effect D] [--alpha A] [--power P] "
+                "[--format md|csv|json]"},
+      .summary =
+          "start/goal pairs needed to detect each two planners' "
+          "difference in success rate",
+      .details =
+          "n = ceil(((z(1-A/2) + z(P)) * s_d / D)^2), s_d the sd over "
+          "pairs of the per-pair success-rate differences (paired "
+          "normal approximation; K trials a pair); docs/power.md.",
+      .options = {
+          {.name = "effect",
+           .value_name = "D",
+           .default_text = "the observed difference",
+           .help = "the success-rate difference to detect, in (0, 1]"},
+          {.name = "alpha",
+           .value_name = "A",
+           .default_text = "0.05",
+           .help = "two-sided significance level"},
+          {.name = "power",
+           .value_name = "P",
+           .default_text = "0.80",
+           .help = "the power wanted"},
+          {.name = "format",
+           .value_name = "md|csv|json",
+           .default_text = "md",
+           .help = "output format"},
+      }};
+  return spec;
+}
+
 int RunPowerCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("power", argv,
-                     {{"effect"}, {"alpha"}, {"power"}, {"format"}});
+  const CliArgs args(PowerCommandSpec(), argv);
   if (args.positional().size() != 1) {
-    args.Fail("arguments",
-              "usage: povbench power R.json [--effect D] [--alpha A] "
-              "[--power P] [--format md|csv|json]");
+    args.FailUsage(
+        "usage: povbench power R.json [--effect D] [--alpha A] "
+        "[--power P] [--format md|csv|json]");
   }
   const PowerOptions options = ParseOptions(args);
   const PowerFormat format = ParsePowerFormat(args);

@@ -24,13 +24,9 @@ namespace povbench {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: povbench render map R.json --episode SCENARIO:PAIR [--planners "
-    "a,b] [--repeat R] --out FILE.png\n"
-    "       povbench render tick R.json --episode SCENARIO:PAIR:PLANNER --tick "
-    "T [--repeat R] --out FILE.png\n"
-    "       povbench render video R.json --episode SCENARIO:PAIR [--planners "
-    "a,b] [--repeat R] --out FILE.mp4\n"
-    "       povbench render scenario SCENARIO.json [--pair K] --out FILE.png";
+    "usage: povbench render map|tick|video R.json --episode "
+    "SCENARIO:PAIR[:PLANNER] --out FILE, or render scenario S.json --out "
+    "FILE.png";
 
 struct EpisodeRef {
   std::string scenario;
@@ -317,19 +313,67 @@ size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
 
 }  // namespace
 
+const CommandSpec& RenderCommandSpec() {
+  static const CommandSpec spec{
+      .name = "render",
+      .usage =
+          {"render map R.json --episode SCENARIO:PAIR [--planners A,B] --out "
+           "FILE.png",
+           "render tick R.json --episode SCENARIO:PAIR:PLANNER --tick T --out "
+           "FILE.png",
+           "render video R.json --episode SCENARIO:PAIR [--planners A,B] "
+           "--out FILE.mp4",
+           "render scenario SCENARIO.json [--pair K] --out FILE.png"},
+      .summary =
+          "top-down maps with trajectories, the planning image of a "
+          "tick, episode videos (H.264), a scenario's map",
+      .details =
+          "Episodes are run again from the report's echo of its suite (runs "
+          "are deterministic), so a failed episode renders straight from "
+          "the report line that names it (SCENARIO:PAIR:PLANNER); a warning "
+          "says when a replay ends otherwise than the report.",
+      .options = {
+          {.name = "episode",
+           .value_name = "SCENARIO:PAIR[:PLANNER]",
+           .help = "the episode (map, tick, video; the planner is required "
+                   "for tick)"},
+          {.name = "out",
+           .value_name = "FILE",
+           .help = "the image (.png, .jpg) or video (.mp4) to write "
+                   "(required)"},
+          {.name = "planners",
+           .value_name = "A,B",
+           .default_text = "every variant of the report",
+           .help = "the planners drawn (map, video)"},
+          {.name = "tick",
+           .value_name = "T",
+           .default_text = "0",
+           .help = "the control tick drawn (tick); past the end, the last"},
+          {.name = "repeat",
+           .value_name = "R",
+           .default_text = "0",
+           .help = "the trial of the pair (reports with repeats)"},
+          {.name = "scale",
+           .value_name = "PX",
+           .default_text = "20, 16 for video",
+           .help = "pixels per metre of the map"},
+          {.name = "fps",
+           .value_name = "N",
+           .default_text = "the control rate, 10: real time",
+           .help = "video frames per second (one frame per tick)"},
+          {.name = "pair",
+           .value_name = "K",
+           .default_text = "none: no start or goal",
+           .help = "the pair whose start and goal are drawn (scenario)"},
+          PluginOption(),
+      }};
+  return spec;
+}
+
 int RunRenderCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("render", argv,
-                     {{"episode"},
-                      {"planners"},
-                      {"tick"},
-                      {"out"},
-                      {"scale"},
-                      {"fps"},
-                      {"pair"},
-                      {"repeat"},
-                      {"plugin", true, true}});
+  const CliArgs args(RenderCommandSpec(), argv);
   if (args.positional().size() != 2 || !args.Has("out")) {
-    args.Fail("arguments", kUsage);
+    args.FailUsage(kUsage);
   }
   const std::string what = args.positional()[0];
   const std::string out = *args.Value("out");
@@ -337,7 +381,9 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
     return RenderScenario(args, out);
   }
   if (what != "map" && what != "tick" && what != "video") {
-    args.Fail("arguments", "unknown render \"" + what + "\"\n" + kUsage);
+    args.FailUsage("unknown render \"" + what +
+                   "\" (known: map, tick, video, "
+                   "scenario)");
   }
   Renderer renderer(args, args.positional()[1]);
   const EpisodeRef ref = ParseEpisode(args, what == "tick");

@@ -3,6 +3,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/data_paths.h"
 #include "app/interrupt.h"
 #include "app/plugins.h"
 #include "app/progress.h"
@@ -50,6 +51,7 @@ SuiteChanges ReadChanges(const CliArgs& args) {
   if (args.Has("planners")) {
     changes.planners = args.List("planners");
   }
+  changes.params = args.Values("param");
   changes.pairs = args.IntOr("pairs", 0);
   if (args.Has("pairs") && changes.pairs < 1) {
     args.Fail("--pairs", "must be >= 1");
@@ -104,28 +106,15 @@ void PrintSummary(const RunResult& r, const Suite& suite) {
                suite.name.c_str(), r.ran, r.skipped, r.wall_s, rate, factor);
 }
 
-int Run(const std::string& command, const std::vector<std::string>& argv,
-        std::vector<std::string> files, const std::string& default_out) {
-  const CliArgs args(command, argv,
-                     {{"out"},
-                      {"jobs"},
-                      {"planners"},
-                      {"pairs"},
-                      {"repeats"},
-                      {"seed"},
-                      {"perturbation-seed"},
-                      {"segmentation"},
-                      {"shard"},
-                      {"resume", false},
-                      {"plugin", true, true},
-                      {"trajectories", false},
-                      {"quiet", false}});
+int Run(const std::vector<std::string>& argv, std::vector<std::string> files,
+        const std::string& default_out) {
+  const CliArgs args(RunCommandSpec(), argv);
+  const std::string command = "run";
   for (const std::string& f : args.positional()) {
     files.push_back(f);
   }
   if (files.empty()) {
-    args.Fail("arguments",
-              "usage: povbench run SUITE_OR_SCENARIO.json... [--out R.json]");
+    args.FailUsage("usage: povbench run SUITE_OR_SCENARIO.json... [OPTIONS]");
   }
   const PlannerRegistry registry = RegistryWithPlugins(args);
   std::vector<Suite> suites;
@@ -160,12 +149,91 @@ int Run(const std::string& command, const std::vector<std::string>& argv,
 
 }  // namespace
 
+const CommandSpec& RunCommandSpec() {
+  static const CommandSpec spec{
+      .name = "run",
+      .usage = {"run SUITE_OR_SCENARIO.json... [OPTIONS]"},
+      .summary =
+          "run suites or scenarios (a scenario alone runs every "
+          "built-in planner) into a report; the table on stdout",
+      .details =
+          "Progress goes to stderr, the Markdown table to stdout. Every "
+          "finished episode is journaled at once (R.json.partial.jsonl), so "
+          "an interrupted run (exit 130) resumes with --resume and the same "
+          "--out.\n\n"
+          "Planner names: --planners takes the suite's variant names "
+          "(povnav, povnav+, i-dwa, i-dwa+, dwa-full in the shipped suites), "
+          "each a planner type (povnav, idwa, dwa) with parameters; "
+          "`povbench planners` lists both.\n\n"
+          "Examples:\n\n"
+          "  povbench run scenarios/suites/smoke.json --out /tmp/smoke.json\n"
+          "  povbench run scenarios/env3.json --planners povnav,i-dwa --pairs "
+          "5\n"
+          "  povbench run scenarios/env1.json --param povnav.max_speed=0.8",
+      .options = {
+          {.name = "out",
+           .value_name = "R.json",
+           .default_text = "reports/latest.json",
+           .help = "the report to write"},
+          {.name = "jobs",
+           .value_name = "N",
+           .default_text = "every core",
+           .help = "episodes run at once"},
+          {.name = "planners",
+           .value_name = "A,B",
+           .default_text = "every variant of the suite",
+           .help = "the planner variants to run, by suite name"},
+          {.name = "param",
+           .repeatable = true,
+           .value_name = "PLANNER.KEY=VALUE",
+           .help = "set a parameter of the variants named PLANNER, or of "
+                   "every variant of planner type PLANNER "
+                   "(`povbench planners` lists the keys)"},
+          {.name = "pairs",
+           .value_name = "N",
+           .default_text = "as the scenarios say",
+           .help = "start/goal pairs per scenario"},
+          {.name = "repeats",
+           .value_name = "K",
+           .default_text = "as the scenarios say, usually 1",
+           .help = "perturbed trials of every pair, within [1, 1000]"},
+          {.name = "seed",
+           .value_name = "S",
+           .default_text = "0: the scenarios' own",
+           .help = "a run seed: other pairs and other random streams"},
+          {.name = "perturbation-seed",
+           .value_name = "P",
+           .default_text = "the suite's, 0",
+           .help = "other perturbed trials of the same pairs"},
+          {.name = "segmentation",
+           .value_name = "SPEC",
+           .default_text = "the suite's, perfect",
+           .help = "the segmentation model: perfect, "
+                   "noisy:flip=0.05,jitter=2,... or a JSON object"},
+          {.name = "shard",
+           .value_name = "i/N",
+           .default_text = "1/1",
+           .help = "run the i-th of N shards (join them with merge)"},
+          {.name = "resume",
+           .takes_value = false,
+           .help = "keep the episodes --out and its journal already hold"},
+          PluginOption(),
+          {.name = "trajectories",
+           .takes_value = false,
+           .help = "record every episode's trajectory in the report"},
+          {.name = "quiet",
+           .takes_value = false,
+           .help = "no progress and no summary on stderr"},
+      }};
+  return spec;
+}
+
 int RunRunCommand(const std::vector<std::string>& argv) {
-  return Run("run", argv, {}, "reports/latest.json");
+  return Run(argv, {}, "reports/latest.json");
 }
 
 int RunMainJob(const std::vector<std::string>& argv) {
-  return Run("run", argv, {"scenarios/suites/paper.json"},
+  return Run(argv, {DefaultDataPath("scenarios/suites/paper.json")},
              "reports/latest.json");
 }
 

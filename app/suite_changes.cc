@@ -6,6 +6,46 @@
 
 namespace povbench {
 
+namespace {
+
+// "PLANNER.KEY=VALUE" into its three parts; VALUE as JSON when it reads
+// as JSON (0.8, true), else as a string (a choice: "variant=pog").
+void SetParam(const std::string& text, Suite* suite) {
+  const size_t dot = text.find('.');
+  const size_t eq = text.find('=');
+  if (dot == std::string::npos || eq == std::string::npos || dot == 0 ||
+      eq < dot + 2) {
+    throw InputError("povbench run", "--param",
+                     "expected PLANNER.KEY=VALUE, got \"" + text + "\"");
+  }
+  const std::string planner = text.substr(0, dot);
+  const std::string key = text.substr(dot + 1, eq - dot - 1);
+  const std::string raw = text.substr(eq + 1);
+  nlohmann::json value = nlohmann::json::parse(raw, nullptr, false);
+  if (value.is_discarded() || value.is_object() || value.is_array()) {
+    value = raw;
+  }
+  bool found = false;
+  std::string known;
+  for (PlannerVariant& v : suite->planners) {
+    known += (known.empty() ? "" : ", ") + v.name + " (" + v.type + ")";
+    if (v.name != planner && v.type != planner) {
+      continue;
+    }
+    found = true;
+    v.params[key] = value;
+    v.values = ResolveParams(v.info->params, v.params, "povbench run",
+                             "--param " + v.name);
+  }
+  if (!found) {
+    throw InputError("povbench run", "--param " + text,
+                     "no planner variant or type \"" + planner +
+                         "\" in the suite (it has " + known + ")");
+  }
+}
+
+}  // namespace
+
 void ApplyChanges(const SuiteChanges& changes, Suite* suite) {
   if (!changes.planners.empty()) {
     std::vector<PlannerVariant> kept;
@@ -25,6 +65,9 @@ void ApplyChanges(const SuiteChanges& changes, Suite* suite) {
       kept.push_back(*it);
     }
     suite->planners = std::move(kept);
+  }
+  for (const std::string& param : changes.params) {
+    SetParam(param, suite);
   }
   if (changes.pairs > 0) {
     suite->overrides["episodes"]["pairs"] = changes.pairs;

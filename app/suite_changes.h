@@ -13,8 +13,11 @@ namespace povbench {
 // segmentation.
 struct SuiteChanges {
   std::vector<std::string> planners;  // Variant names to keep; empty: all.
-  int pairs = 0;                      // 0: as the scenarios say.
-  int repeats = 0;                    // 0: as the scenarios say.
+  // --param PLANNER.KEY=VALUE, in order: PLANNER is a variant name or a
+  // planner type (then every variant of it).
+  std::vector<std::string> params;
+  int pairs = 0;    // 0: as the scenarios say.
+  int repeats = 0;  // 0: as the scenarios say.
   std::optional<uint64_t> seed;
   std::optional<uint64_t> perturbation_seed;
   std::optional<SegmentationSpec> segmentation;

@@ -36,12 +36,40 @@ void MarkIfStale(const Report& report, const std::string& file,
 
 }  // namespace
 
+const CommandSpec& TableCommandSpec() {
+  static const CommandSpec spec{
+      .name = "table",
+      .usage = {"table R.json... [--format md|csv|latex] [--layout "
+                "long|wide] [--labels A,B]"},
+      .summary =
+          "comparison tables of one report, or of several side by "
+          "side, with the paired tests",
+      .details =
+          "A report made by other code than this binary's is marked "
+          "stale on stderr and above Markdown and LaTeX tables.",
+      .options = {
+          {.name = "format",
+           .value_name = "md|csv|latex",
+           .default_text = "md",
+           .help = "Markdown, CSV or LaTeX"},
+          {.name = "layout",
+           .value_name = "long|wide",
+           .default_text = "long",
+           .help = "a row per (scenario, planner), or a column per planner"},
+          {.name = "labels",
+           .value_name = "A,B",
+           .default_text = "the reports' file names",
+           .help = "names of several reports in the table"},
+      }};
+  return spec;
+}
+
 int RunTableCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("table", argv, {{"format"}, {"layout"}, {"labels"}});
+  const CliArgs args(TableCommandSpec(), argv);
   if (args.positional().empty()) {
-    args.Fail("arguments",
-              "usage: povbench table R.json... [--format md|csv|latex] "
-              "[--layout long|wide]");
+    args.FailUsage(
+        "usage: povbench table R.json... [--format md|csv|latex] "
+        "[--layout long|wide]");
   }
   const TableFormat format = ParseTableFormat(args.ValueOr("format", "md"));
   const TableLayout layout = ParseTableLayout(args.ValueOr("layout", "long"));

@@ -62,12 +62,39 @@ Eigen::Vector3d ViewPose(const CliArgs& args, const Scenario& scenario) {
 
 }  // namespace
 
+const CommandSpec& ViewCommandSpec() {
+  static const CommandSpec spec{
+      .name = "view",
+      .usage = {"view SCENARIO.json (--pose x,y,yaw | --pair K) --out DIR"},
+      .summary = "what the camera sees at a pose, or at the start of pair K",
+      .details =
+          "Writes DIR/labels.png (classes, with a legend), "
+          "DIR/mask.png (navigability, 255 navigable, 0 not), "
+          "DIR/mask_legend.png (the mask with a legend), "
+          "DIR/depth.png (16-bit depth in millimetres, for tools) and "
+          "DIR/depth_preview.png (depth colour-mapped, with a scale "
+          "in metres).",
+      .options = {
+          {.name = "pose",
+           .value_name = "x,y,yaw",
+           .help = "the robot's body origin in metres and its heading in "
+                   "radians"},
+          {.name = "pair",
+           .value_name = "K",
+           .help = "the start of the scenario's pair K instead"},
+          {.name = "out",
+           .value_name = "DIR",
+           .help = "the folder to write the images to (required)"},
+      }};
+  return spec;
+}
+
 int RunViewCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("view", argv, {{"pose"}, {"pair"}, {"out"}});
+  const CliArgs args(ViewCommandSpec(), argv);
   if (args.positional().size() != 1 || args.Has("pose") == args.Has("pair")) {
-    args.Fail("arguments",
-              "usage: povbench view SCENARIO.json (--pose x,y,yaw | --pair K) "
-              "--out DIR");
+    args.FailUsage(
+        "usage: povbench view SCENARIO.json (--pose x,y,yaw | --pair K) "
+        "--out DIR");
   }
   const auto out = args.Value("out");
   if (!out) {

@@ -1,6 +1,7 @@
 # What `cmake --install build --prefix P` puts in P:
 #   bin/povbench                              the command line
 #   include/povbench/plugin_abi.h             the plugin C ABI (plain C)
+#   share/povbench/scenarios/                 the scenarios and suites
 #   lib/cmake/povbench/povbenchConfig.cmake   find_package(povbench), with
 #     povbenchConfigVersion.cmake and povbenchTargets.cmake, exporting
 #     povbench::plugin_abi (header only: the include directory)
@@ -39,3 +40,8 @@ write_basic_package_version_file(
 install(FILES ${PROJECT_BINARY_DIR}/povbenchConfig.cmake
   ${PROJECT_BINARY_DIR}/povbenchConfigVersion.cmake
   DESTINATION ${POVBENCH_CMAKE_DIR})
+
+# The scenarios and suites, so that an installed `povbench` finds its
+# default suite (app/data_paths.h: BIN/../share/povbench/scenarios/...).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/povbench)

@@ -1,0 +1,96 @@
+// Help for every command: `povbench help CMD`, `CMD --help`, `CMD -h`, each
+// option with its default; usage errors point at the help.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test/test_support.h"
+
+namespace povbench {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::vector<std::string> kCommands = {"gate",     "import", "merge",
+                                            "planners", "power",  "render",
+                                            "run",      "table",  "view"};
+
+TEST(Help, EveryCommandHasHelpByAllThreeSpellings) {
+  for (const std::string& command : kCommands) {
+    const auto help = testing::RunPovbench("help " + command);
+    ASSERT_EQ(help.status, 0) << command << ": " << help.err;
+    EXPECT_THAT(help.out, HasSubstr("usage: povbench " + command)) << command;
+    EXPECT_THAT(help.out, HasSubstr("--help, -h")) << command;
+    // --help and -h print the same, whatever else is on the line (import
+    // used to say "--out is required", run to read -h as a file).
+    EXPECT_EQ(testing::RunPovbench(command + " --help").out, help.out);
+    EXPECT_EQ(testing::RunPovbench(command + " x.json -h").out, help.out);
+  }
+}
+
+TEST(Help, TopLevelHelpListsEveryCommand) {
+  for (const std::string spelling : {"help", "--help", "-h"}) {
+    const auto r = testing::RunPovbench(spelling);
+    ASSERT_EQ(r.status, 0) << spelling;
+    for (const std::string& command : kCommands) {
+      EXPECT_THAT(r.out, HasSubstr("\n  " + command + " ")) << spelling;
+    }
+  }
+}
+
+// The text with every run of spaces and newlines as one space (help wraps).
+std::string Flat(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const bool space = c == ' ' || c == '\n';
+    if (!space || (!out.empty() && out.back() != ' ')) {
+      out += space ? ' ' : c;
+    }
+  }
+  return out;
+}
+
+TEST(Help, RenderListsScaleAndFpsWithTheirDefaults) {
+  const std::string help = Flat(testing::RunPovbench("help render").out);
+  EXPECT_THAT(help, HasSubstr("--scale PX pixels per metre of the map "
+                              "(default: 20, 16 for video)"));
+  EXPECT_THAT(help, HasSubstr("--fps N video frames per second"));
+  EXPECT_THAT(help, HasSubstr("(default: the control rate, 10: real time)"));
+  EXPECT_THAT(help, HasSubstr("--tick T"));
+}
+
+TEST(Help, RunListsEveryOptionItAccepts) {
+  const auto help = testing::RunPovbench("help run");
+  // The options run's parser knows (its unknown-option error lists them):
+  // each must be in the help.
+  const auto bad = testing::RunPovbench("run --no-such-option");
+  EXPECT_EQ(bad.status, 2);
+  const std::string known = bad.err.substr(bad.err.find("known: ") + 7);
+  size_t start = 0;
+  int count = 0;
+  while ((start = known.find("--", start)) != std::string::npos) {
+    const size_t end = known.find_first_of(",)", start);
+    const std::string option = known.substr(start, end - start);
+    EXPECT_THAT(help.out, HasSubstr("  " + option + " ")) << option;
+    start = end;
+    ++count;
+  }
+  EXPECT_EQ(count, 14);
+  EXPECT_THAT(help.out, HasSubstr("(default: reports/latest.json)"));
+}
+
+TEST(Help, UsageErrorsPointAtTheHelp) {
+  const auto unknown = testing::RunPovbench("table --bogus 1 r.json");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("see `povbench help table`"));
+  const auto missing = testing::RunPovbench("gate r.json");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.err, HasSubstr("see `povbench help gate`"));
+  const auto command = testing::RunPovbench("help no-such-command");
+  EXPECT_EQ(command.status, 2);
+  EXPECT_THAT(command.err, HasSubstr("unknown command"));
+  EXPECT_THAT(command.out, Not(HasSubstr("usage")));
+}
+
+}  // namespace
+}  // namespace povbench
