@@ -306,6 +306,25 @@ std::vector<GateCheck> CheckRow(const Report& baseline, const Report& current,
   return checks;
 }
 
+// A gate compares like with like only if the report covers the baseline:
+// a row of the baseline with fewer pairs, or fewer trials a pair, would
+// pass on less evidence (or on none, if the row is missing).
+GateCheck CheckCoverage(const SummaryRow& was, const SummaryRow* now) {
+  const auto text = [](const SummaryRow& r) {
+    return std::to_string(r.pairs) + " pairs x " + std::to_string(r.repeats);
+  };
+  GateCheck c{was.scenario, was.planner, "pairs x trials covered",
+              text(was),    "",          "at least the baseline's"};
+  if (now == nullptr) {
+    c.current = "row missing";
+    c.passed = false;
+  } else {
+    c.current = text(*now);
+    c.passed = now->pairs >= was.pairs && now->repeats >= was.repeats;
+  }
+  return c;
+}
+
 }  // namespace
 
 GateResult Gate(const Report& baseline, const Report& current,
@@ -321,17 +340,26 @@ GateResult Gate(const Report& baseline, const Report& current,
       result.current_speed_ms > 0.0) {
     result.machine_scale = result.current_speed_ms / result.baseline_speed_ms;
   }
+  std::map<std::pair<std::string, std::string>, const SummaryRow*> seen;
   for (const SummaryRow& now : current.summary) {
     const auto it = base.find({now.scenario, now.planner});
     if (it == base.end()) {
       continue;
     }
+    seen[it->first] = &now;
     ++result.compared_rows;
     for (GateCheck& c : CheckRow(baseline, current, *it->second, now, rules,
                                  result.machine_scale)) {
-      result.passed = result.passed && c.passed;
       result.checks.push_back(std::move(c));
     }
+  }
+  for (const SummaryRow& was : baseline.summary) {
+    const auto it = seen.find({was.scenario, was.planner});
+    result.checks.push_back(
+        CheckCoverage(was, it == seen.end() ? nullptr : it->second));
+  }
+  for (const GateCheck& c : result.checks) {
+    result.passed = result.passed && c.passed;
   }
   if (result.compared_rows == 0) {
     throw InputError(report_file, "summary",

@@ -56,8 +56,10 @@ struct GateResult {
   double current_speed_ms = 0.0;
 };
 
-// Compares the rows both reports have; throws InputError (naming
-// `report_file`) when they share none, i.e. are not of the same suite.
+// Compares the rows both reports have, and fails a row of the baseline
+// that the report lacks or covers with fewer pairs or trials a pair;
+// throws InputError (naming `report_file`) when they share no row, i.e.
+// are not of the same suite.
 GateResult Gate(const Report& baseline, const Report& current,
                 const GateRules& rules, const std::string& report_file);
 

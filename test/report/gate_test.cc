@@ -49,6 +49,76 @@ TEST(Gate, AReportPassesAgainstItself) {
   EXPECT_THAT(FormatGate(g), HasSubstr("gate passed: 0 of"));
 }
 
+// The report without the episodes `drop` returns true for, summarised.
+template <typename Drop>
+Report Without(const Report& base, Drop drop) {
+  Report r;
+  for (const EpisodeResult& e : base.episodes) {
+    if (!drop(e)) {
+      r.episodes.push_back(e);
+    }
+  }
+  Summarize(&r);
+  return r;
+}
+
+// The failed checks of a gate as "scenario/planner/rule".
+std::vector<std::string> Failures(const GateResult& g) {
+  std::vector<std::string> out;
+  for (const GateCheck& c : g.checks) {
+    if (!c.passed) {
+      out.push_back(c.scenario + "/" + c.planner + "/" + c.rule);
+    }
+  }
+  return out;
+}
+
+TEST(Gate, FailsAReportThatLacksARowOfTheBaseline) {
+  // Only e1's episodes: e2's row is missing, and so is "all" (a report of
+  // one scenario pools none). Every metric of e1 is as the baseline's.
+  const Report base = Baseline();
+  const Report half =
+      Without(base, [](const EpisodeResult& e) { return e.scenario == "e2"; });
+  const GateResult g = Gate(base, half, GateRules{}, "r.json");
+  EXPECT_FALSE(g.passed);
+  EXPECT_THAT(Failures(g),
+              ::testing::UnorderedElementsAre("e2/p/pairs x trials covered",
+                                              "all/p/pairs x trials covered"));
+  const std::string table = FormatGate(g);
+  EXPECT_THAT(table, HasSubstr("| **FAIL** | e2 | p | pairs x trials covered "
+                               "| 10 pairs x 1 | row missing |"));
+  EXPECT_THAT(table, HasSubstr("| all | p | pairs x trials covered | 20 pairs "
+                               "x 1 | row missing |"));
+}
+
+TEST(Gate, FailsAReportWithFewerPairsOrTrialsThanTheBaseline) {
+  const Report base = Baseline();
+  // Pairs 0..6 of each scenario: 7 of 10, with 7 successes of 7 (better).
+  const Report fewer =
+      Without(base, [](const EpisodeResult& e) { return e.pair >= 7; });
+  EXPECT_EQ(Failures(Gate(base, fewer, GateRules{}, "r.json")).size(), 3u);
+  // Three trials a pair in the baseline, two now.
+  Report three;
+  Report two;
+  for (const EpisodeResult& e : base.episodes) {
+    for (int k = 0; k < 3; ++k) {
+      EpisodeResult t = e;
+      t.repeat = k;
+      three.episodes.push_back(t);
+      if (k < 2) {
+        two.episodes.push_back(t);
+      }
+    }
+  }
+  Summarize(&three);
+  Summarize(&two);
+  ASSERT_EQ(three.summary[0].repeats, 3);
+  const GateResult g = Gate(three, two, GateRules{}, "r.json");
+  EXPECT_FALSE(g.passed);
+  EXPECT_THAT(FormatGate(g), HasSubstr("| 10 pairs x 3 | 10 pairs x 2 |"));
+  EXPECT_TRUE(Gate(two, three, GateRules{}, "r.json").passed);
+}
+
 TEST(Gate, FailsASuccessDropOfTwentyPoints) {
   const Report base = Baseline();
   Report worse = base;
