@@ -6,6 +6,7 @@ add_library(povbench_app
   commands.cc
   data_paths.cc
   gate_command.cc
+  html_command.cc
   import_command.cc
   interrupt.cc
   merge_command.cc

@@ -19,6 +19,7 @@ struct Command {
 const std::map<std::string, Command>& Commands() {
   static const std::map<std::string, Command> commands = {
       {"gate", {RunGateCommand, GateCommandSpec}},
+      {"html", {RunHtmlCommand, HtmlCommandSpec}},
       {"import", {RunImportCommand, ImportCommandSpec}},
       {"merge", {RunMergeCommand, MergeCommandSpec}},
       {"planners", {RunPlannersCommand, PlannersCommandSpec}},

@@ -24,6 +24,7 @@ const CommandSpec& PowerCommandSpec();
 const CommandSpec& ImportCommandSpec();
 const CommandSpec& RenderCommandSpec();
 const CommandSpec& ViewCommandSpec();
+const CommandSpec& HtmlCommandSpec();
 
 // `povbench run FILE... [options]`: runs suites or scenarios.
 int RunRunCommand(const std::vector<std::string>& argv);
@@ -52,6 +53,9 @@ int RunImportCommand(const std::vector<std::string>& argv);
 // run again from the report's echo of its suite (runs are deterministic),
 // so a failed episode renders straight from the report line that names it.
 int RunRenderCommand(const std::vector<std::string>& argv);
+// `povbench html R.json... --out results.html`: the results page
+// (report/html_page.h).
+int RunHtmlCommand(const std::vector<std::string>& argv);
 // `povbench view SCENARIO.json --pose x,y,yaw --out DIR`: what the camera
 // sees with the robot's body origin at the pose.
 int RunViewCommand(const std::vector<std::string>& argv);

@@ -30,9 +30,9 @@ std::string ProgressBar::Line(const RunProgress& p) const {
   const double eta = rate > 0.0 ? (p.planned - p.done) / rate : 0.0;
   char text[160];
   std::snprintf(text, sizeof(text),
-                "%d/%d episodes, %.1f/s, ETA %d:%02d, %d successes", p.done,
-                p.planned, rate, static_cast<int>(eta) / 60,
-                static_cast<int>(eta) % 60, p.successes);
+                "%d/%d episodes, %.1f/s, ETA %d:%02d, %d %s", p.done, p.planned,
+                rate, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60,
+                p.successes, p.successes == 1 ? "success" : "successes");
   return text;
 }
 
@@ -68,9 +68,11 @@ void ProgressBar::Finish(const RunProgress& p) const {
   if (mode_ == Mode::kBar) {
     std::fprintf(stderr, "\n");
   }
-  std::fprintf(stderr, "povbench: %s %d/%d episodes (%d successes) in %.1f s\n",
+  std::fprintf(stderr, "povbench: %s %d/%d episodes (%d %s) in %.1f s\n",
                p.interrupted ? "interrupted after" : "finished", p.done,
-               p.planned, p.successes, SecondsSince(start_));
+               p.planned, p.successes,
+               p.successes == 1 ? "success" : "successes",
+               SecondsSince(start_));
 }
 
 }  // namespace povbench

@@ -161,9 +161,13 @@ class Renderer {
         }
         cv::Mat image = RenderPlanningImage(
             t.frame ? t.frame->labels : cv::Mat(), *t.observation, *t.trace);
-        cv::putText(image, variant.name + "  t = " + Seconds(t.time),
-                    {8, image.rows - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6,
-                    cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+        // Top left of the camera's label view (the legend is below).
+        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, 22},
+                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3,
+                    cv::LINE_AA);
+        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, 22},
+                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
+                    cv::LINE_AA);
         if (t.tick <= wanted || wanted < 0) {
           replay.tick_image = image;  // The wanted tick, or the last before.
         }
@@ -198,6 +202,11 @@ class Renderer {
     }
     MapStyle style;
     style.pixels_per_metre = pixels_per_metre;
+    style.title = ref_.scenario + ", pair " + std::to_string(ref_.pair) +
+                  (ref_.repeat > 0 ? ", trial " + std::to_string(ref_.repeat)
+                                   : std::string()) +
+                  "  (t <= " + Seconds(std::min(until_s, LastTime(replays))) +
+                  ")";
     const EpisodePair& p = prepared_.pairs[pair_];
     return RenderMap(prepared_.scenario, p.start, p.goal, tracks, style);
   }
@@ -205,6 +214,14 @@ class Renderer {
   const PreparedScenario& prepared() const { return prepared_; }
 
  private:
+  static double LastTime(const std::vector<Replay>& replays) {
+    double t = 0.0;
+    for (const Replay& r : replays) {
+      t = std::max(t, r.result.time_s);
+    }
+    return t;
+  }
+
   static std::string Seconds(double t) {
     char text[32];
     std::snprintf(text, sizeof(text), "%.1f s", t);
@@ -263,6 +280,10 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
   }
   MapStyle style;
   style.pixels_per_metre = args.IntOr("scale", 20);
+  style.title =
+      scenario.name + (args.Has("pair")
+                           ? ", pair " + std::to_string(args.IntOr("pair", 0))
+                           : std::string());
   Write(out, RenderMap(scenario, start, goal, {}, style));
   return 0;
 }
@@ -296,14 +317,26 @@ size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
     ticks = std::max(ticks, r.ticks.size());
   }
   cv::VideoWriter writer;
+  cv::Size size;
   for (size_t t = 0; t < ticks; ++t) {
-    const cv::Mat frame = VideoFrame(renderer, replays, t, dt, scale);
+    cv::Mat frame = VideoFrame(renderer, replays, t, dt, scale);
     if (!writer.isOpened()) {
-      writer.open(out, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                  frame.size());
+      // H.264 (libx264 through OpenCV's FFmpeg backend) plays in browsers
+      // and on GitHub, and is several times smaller than MPEG-4 Part 2;
+      // its 4:2:0 chroma needs even sides.
+      size = cv::Size(frame.cols + frame.cols % 2, frame.rows + frame.rows % 2);
+      writer.open(out, cv::CAP_FFMPEG,
+                  cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
       if (!writer.isOpened()) {
-        throw InputError(out, "", "cannot open the video writer (mp4v)");
+        throw InputError(out, "",
+                         "cannot open an H.264 video writer (OpenCV's FFmpeg "
+                         "backend with libx264)");
       }
+    }
+    if (frame.size() != size) {
+      cv::copyMakeBorder(frame, frame, 0, size.height - frame.rows, 0,
+                         size.width - frame.cols, cv::BORDER_CONSTANT,
+                         cv::Scalar(255, 255, 255));
     }
     writer.write(frame);
   }

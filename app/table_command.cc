@@ -40,7 +40,7 @@ const CommandSpec& TableCommandSpec() {
   static const CommandSpec spec{
       .name = "table",
       .usage = {"table R.json... [--format md|csv|latex] [--layout "
-                "long|wide] [--labels A,B]"},
+                "long|wide] [--compute wall|cpu|both] [--labels A,B]"},
       .summary =
           "comparison tables of one report, or of several side by "
           "side, with the paired tests",
@@ -56,6 +56,12 @@ const CommandSpec& TableCommandSpec() {
            .value_name = "long|wide",
            .default_text = "long",
            .help = "a row per (scenario, planner), or a column per planner"},
+          {.name = "compute",
+           .value_name = "wall|cpu|both",
+           .default_text = "wall",
+           .help = "the compute column's clock: wall time per action, the "
+                   "planner call's thread CPU time (what the gate compares), "
+                   "or both"},
           {.name = "labels",
            .value_name = "A,B",
            .default_text = "the reports' file names",
@@ -73,6 +79,8 @@ int RunTableCommand(const std::vector<std::string>& argv) {
   }
   const TableFormat format = ParseTableFormat(args.ValueOr("format", "md"));
   const TableLayout layout = ParseTableLayout(args.ValueOr("layout", "long"));
+  const ComputeColumns compute =
+      ParseComputeColumns(args.ValueOr("compute", "wall"));
   std::vector<Report> reports;
   std::vector<std::string> labels;
   const std::vector<std::string> given = args.List("labels");
@@ -86,7 +94,7 @@ int RunTableCommand(const std::vector<std::string>& argv) {
   }
   const Report report =
       reports.size() == 1 ? reports[0] : CombineReports(reports, labels);
-  std::cout << FormatTables(report, format, layout);
+  std::cout << FormatTables(report, format, layout, compute);
   return 0;
 }
 

@@ -24,4 +24,15 @@ TableLayout ParseTableLayout(const std::string& text) {
                    "unknown layout \"" + text + "\" (known: long, wide)");
 }
 
+ComputeColumns ParseComputeColumns(const std::string& text) {
+  if (text == "wall")
+    return ComputeColumns::kWall;
+  if (text == "cpu")
+    return ComputeColumns::kCpu;
+  if (text == "both")
+    return ComputeColumns::kBoth;
+  throw InputError("povbench table", "--compute",
+                   "unknown clock \"" + text + "\" (known: wall, cpu, both)");
+}
+
 }  // namespace povbench

@@ -10,5 +10,7 @@ namespace povbench {
 // throws InputError naming the option.
 TableFormat ParseTableFormat(const std::string& text);
 TableLayout ParseTableLayout(const std::string& text);
+// --compute: "wall", "cpu" or "both".
+ComputeColumns ParseComputeColumns(const std::string& text);
 
 }  // namespace povbench

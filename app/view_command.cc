@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
@@ -58,6 +59,57 @@ Eigen::Vector3d ViewPose(const CliArgs& args, const Scenario& scenario) {
               "the robot's footprint overlaps the obstacle at " + hit->source);
   }
   return p;
+}
+
+// A panel of legend rows (a swatch and its text) to the right of `image`.
+cv::Mat WithLegend(
+    const cv::Mat& image,
+    const std::vector<std::pair<cv::Scalar, std::string>>& rows) {
+  const int panel = 230;
+  cv::Mat out(image.rows, image.cols + panel, CV_8UC3,
+              cv::Scalar(255, 255, 255));
+  image.copyTo(out(cv::Rect(0, 0, image.cols, image.rows)));
+  int y = 12;
+  for (const auto& [colour, text] : rows) {
+    const cv::Rect swatch(image.cols + 10, y, 18, 18);
+    cv::rectangle(out, swatch, colour, cv::FILLED);
+    cv::rectangle(out, swatch, cv::Scalar(0, 0, 0), 1);
+    cv::putText(out, text, {image.cols + 36, y + 14}, cv::FONT_HERSHEY_SIMPLEX,
+                0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    y += 26;
+  }
+  return out;
+}
+
+// The mask (255 navigable) in two colours with a legend naming them.
+cv::Mat MaskPreview(const cv::Mat& mask) {
+  cv::Mat colour(mask.size(), CV_8UC3, cv::Scalar(40, 40, 200));
+  colour.setTo(cv::Scalar(80, 200, 80), mask);
+  return WithLegend(colour, {{cv::Scalar(80, 200, 80), "navigable (255)"},
+                             {cv::Scalar(40, 40, 200), "not navigable (0)"}});
+}
+
+// Depth in metres colour-mapped (turbo: near red .. far blue), no return
+// black, with a scale in metres: a 16-bit PNG looks black in any viewer.
+cv::Mat DepthPreview(const cv::Mat& depth_m, double range_m) {
+  cv::Mat scaled;
+  depth_m.convertTo(scaled, CV_8U, -255.0 / range_m, 255.0);
+  cv::Mat colour;
+  cv::applyColorMap(scaled, colour, cv::COLORMAP_TURBO);
+  colour.setTo(cv::Scalar(0, 0, 0), depth_m <= 0.0);
+  std::vector<std::pair<cv::Scalar, std::string>> rows;
+  for (int k = 0; k <= 4; ++k) {
+    const double metres = range_m * k / 4.0;
+    cv::Mat one(1, 1, CV_8U, cv::Scalar(255.0 - 255.0 * metres / range_m));
+    cv::Mat mapped;
+    cv::applyColorMap(one, mapped, cv::COLORMAP_TURBO);
+    const cv::Vec3b c = mapped.at<cv::Vec3b>(0, 0);
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.1f m", metres);
+    rows.emplace_back(cv::Scalar(c[0], c[1], c[2]), text);
+  }
+  rows.emplace_back(cv::Scalar(0, 0, 0), "no return");
+  return WithLegend(colour, rows);
 }
 
 }  // namespace
@@ -118,12 +170,18 @@ int RunViewCommand(const std::vector<std::string>& argv) {
     throw InputError(dir.string(), "", "cannot create directory");
   }
   WritePng(dir / "labels.png",
-           WithClassLegend(ColorizeLabels(frame.labels), frame.labels));
+           WithClassLegend(ColorizeLabels(frame.labels, scenario.classes),
+                           frame.labels, scenario.classes));
   WritePng(dir / "mask.png", mask);
+  WritePng(dir / "mask_legend.png", MaskPreview(mask));
   WritePng(dir / "depth.png", depth_mm);
+  WritePng(dir / "depth_preview.png",
+           DepthPreview(frame.depth, scenario.camera.depth_range));
   std::cout << "wrote " << (dir / "labels.png").string() << ", "
             << (dir / "mask.png").string() << ", "
-            << (dir / "depth.png").string() << "\n";
+            << (dir / "mask_legend.png").string() << ", "
+            << (dir / "depth.png").string() << ", "
+            << (dir / "depth_preview.png").string() << "\n";
   return 0;
 }
 

@@ -13,6 +13,13 @@ std::string Fixed(double x, int digits) {
   return out.str();
 }
 
+std::string Rounded(double x, int significant) {
+  std::ostringstream out;
+  out.precision(significant);
+  out << x;  // %g: the shortest of fixed and scientific, no trailing zeros.
+  return out.str();
+}
+
 std::string_view Trim(std::string_view s) {
   const auto space = [](char c) {
     return std::strchr(" \t\r\n", c) != nullptr;

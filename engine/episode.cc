@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "common/fixed_text.h"
 #include "engine/compute_timer.h"
 #include "engine/episode_meter.h"
 
@@ -27,17 +28,17 @@ std::vector<Shape> ReferenceObstacles(const World& world, double radius) {
 // Why an action is refused, or nullopt.
 std::optional<std::string> CheckAction(const Action& a, const RobotSpec& r) {
   if (!std::isfinite(a.v) || !std::isfinite(a.omega)) {
-    return "the planner returned a non-finite action (v=" +
-           std::to_string(a.v) + ", omega=" + std::to_string(a.omega) + ")";
+    return "the planner returned a non-finite action (v=" + Rounded(a.v) +
+           ", omega=" + Rounded(a.omega) + ")";
   }
   constexpr double kSlack = 1e-9;
   if (std::abs(a.v) > r.v_max + kSlack) {
-    return "the planner returned v=" + std::to_string(a.v) +
-           " beyond v_max=" + std::to_string(r.v_max);
+    return "the planner returned v=" + Rounded(a.v) +
+           " beyond v_max=" + Rounded(r.v_max);
   }
   if (std::abs(a.omega) > r.omega_max + kSlack) {
-    return "the planner returned omega=" + std::to_string(a.omega) +
-           " beyond omega_max=" + std::to_string(r.omega_max);
+    return "the planner returned omega=" + Rounded(a.omega) +
+           " beyond omega_max=" + Rounded(r.omega_max);
   }
   return std::nullopt;
 }
@@ -206,8 +207,8 @@ class EpisodeRun {
     const EpisodeSpec& e = scenario_.episodes;
     if (world_.touching()) {
       result_.collisions = world_.contacts_begun();
-      Finish(Outcome::kCollision, "contact with an obstacle at t=" +
-                                      std::to_string(world_.time()) + " s");
+      Finish(Outcome::kCollision,
+             "contact with an obstacle at t=" + Rounded(world_.time()) + " s");
     } else if (meter_.goal_distance() <= e.goal_tolerance) {
       Finish(Outcome::kSuccess, "");
     } else if (world_.time() >= e.time_limit - 1e-9) {

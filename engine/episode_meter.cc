@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/fixed_text.h"
+
 namespace povbench {
 
 namespace {
@@ -63,8 +65,8 @@ std::optional<std::string> EpisodeMeter::Stuck(double time) {
   }
   if (time >= window && progress_.front().first <= time - window + 1e-9 &&
       progress_.front().second - best_distance_ < episodes_.stuck_progress) {
-    return "less than " + std::to_string(episodes_.stuck_progress) +
-           " m of progress in " + std::to_string(window) + " s";
+    return "less than " + Rounded(episodes_.stuck_progress) +
+           " m of progress in " + Rounded(window) + " s";
   }
   return std::nullopt;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/fixed_text.h"
+
 namespace povbench {
 
 PerturbationSpec ParsePerturbation(const JsonNode& node) {
@@ -22,7 +24,7 @@ PerturbationSpec ParsePerturbation(const JsonNode& node) {
       const JsonNode v = node.At(key);
       *out = v.Number();
       if (*out < 0.0 || *out > limit) {
-        v.Fail("must be within [0, " + std::to_string(limit) + "]");
+        v.Fail("must be within [0, " + Rounded(limit) + "]");
       }
     }
   };

@@ -13,7 +13,7 @@ nlohmann::json ScenarioGeometry(const Scenario& s,
   };
   nlohmann::json obstacles = nlohmann::json::array();
   for (const Obstacle& o : s.obstacles) {
-    nlohmann::json j = {{"class", std::string(ClassById(o.class_id).name)},
+    nlohmann::json j = {{"class", s.classes.Name(o.class_id)},
                         {"height", o.height}};
     if (o.shape.is_circle()) {
       j["shape"] = "circle";
@@ -37,8 +37,8 @@ nlohmann::json ScenarioGeometry(const Scenario& s,
     nlohmann::json poly = nlohmann::json::array();
     for (const Eigen::Vector2d& p : r.polygon)
       poly.push_back(point(p));
-    regions.push_back({{"class", std::string(ClassById(r.class_id).name)},
-                       {"polygon", poly}});
+    regions.push_back(
+        {{"class", s.classes.Name(r.class_id)}, {"polygon", poly}});
   }
   nlohmann::json pair_list = nlohmann::json::array();
   for (const EpisodePair& p : pairs) {
@@ -49,7 +49,7 @@ nlohmann::json ScenarioGeometry(const Scenario& s,
   }
   return {{"arena", point(s.arena_size)},
           {"walls", s.walls},
-          {"ground", std::string(ClassById(s.ground_class).name)},
+          {"ground", s.classes.Name(s.ground_class)},
           {"navigable", s.navigable_names},
           {"goal_tolerance", s.episodes.goal_tolerance},
           {"regions", regions},

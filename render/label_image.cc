@@ -8,10 +8,10 @@
 
 namespace povbench {
 
-cv::Mat ColorizeLabels(const cv::Mat& labels) {
+cv::Mat ColorizeLabels(const cv::Mat& labels, const ClassSet& classes) {
   cv::Mat lut(1, 256, CV_8UC3);
   for (int i = 0; i < 256; ++i) {
-    const auto& rgb = ClassById(static_cast<uint8_t>(i)).rgb;
+    const auto rgb = classes.Rgb(static_cast<uint8_t>(i));
     lut.at<cv::Vec3b>(i) = cv::Vec3b(rgb[2], rgb[1], rgb[0]);
   }
   cv::Mat labels3;
@@ -21,7 +21,8 @@ cv::Mat ColorizeLabels(const cv::Mat& labels) {
   return colour;
 }
 
-cv::Mat WithClassLegend(const cv::Mat& colour, const cv::Mat& labels) {
+cv::Mat WithClassLegend(const cv::Mat& colour, const cv::Mat& labels,
+                        const ClassSet& classes) {
   std::array<bool, 256> present{};
   for (int v = 0; v < labels.rows; ++v) {
     const uint8_t* row = labels.ptr<uint8_t>(v);
@@ -34,17 +35,17 @@ cv::Mat WithClassLegend(const cv::Mat& colour, const cv::Mat& labels) {
               cv::Scalar(255, 255, 255));
   colour.copyTo(out(cv::Rect(0, 0, colour.cols, colour.rows)));
   int y = 12;
-  for (const SemanticClass& c : SemanticClasses()) {
-    if (!present[c.id]) {
+  for (int id = 0; id < 256; ++id) {
+    if (!present[id]) {
       continue;
     }
+    const auto rgb = classes.Rgb(static_cast<uint8_t>(id));
     const cv::Rect swatch(colour.cols + 10, y, 18, 18);
-    cv::rectangle(out, swatch, cv::Scalar(c.rgb[2], c.rgb[1], c.rgb[0]),
-                  cv::FILLED);
+    cv::rectangle(out, swatch, cv::Scalar(rgb[2], rgb[1], rgb[0]), cv::FILLED);
     cv::rectangle(out, swatch, cv::Scalar(0, 0, 0), 1);
-    cv::putText(out, std::string(c.name), {colour.cols + 36, y + 14},
-                cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
-                cv::LINE_AA);
+    cv::putText(out, classes.Name(static_cast<uint8_t>(id)),
+                {colour.cols + 36, y + 14}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     y += 26;
   }
   return out;

@@ -11,8 +11,8 @@ namespace povbench {
 
 namespace {
 
-cv::Scalar ClassBgr(uint8_t id, double lighten = 0.0) {
-  const auto& rgb = ClassById(id).rgb;
+cv::Scalar ClassBgr(const ClassSet& classes, uint8_t id, double lighten = 0.0) {
+  const auto rgb = classes.Rgb(id);
   auto mix = [&](uint8_t c) { return c + (255 - c) * lighten; };
   return cv::Scalar(mix(rgb[2]), mix(rgb[1]), mix(rgb[0]));
 }
@@ -44,7 +44,38 @@ namespace {
 constexpr double kLegendFont = 0.45;
 constexpr int kLegendLine = 20;
 
-// Where each track's legend entry goes: x in the image, y relative to the
+constexpr int kStartRadius = 7;
+const cv::Scalar kStartColour(0, 160, 0);
+const cv::Scalar kGoalColour(0, 0, 220);
+const cv::Scalar kMovingPathColour(90, 90, 90);
+
+// A legend entry: the start, the goal, moving obstacles' paths, a track.
+struct LegendItem {
+  enum class Mark { kStart, kGoal, kDashed, kTrack };
+  Mark mark = Mark::kTrack;
+  std::string label;
+  cv::Scalar colour;
+};
+
+std::vector<LegendItem> LegendItems(const Scenario& s,
+                                    const std::vector<MapTrack>& tracks) {
+  std::vector<LegendItem> items = {
+      {LegendItem::Mark::kStart, "start", kStartColour},
+      {LegendItem::Mark::kGoal, "goal (success radius)", kGoalColour}};
+  for (const Obstacle& o : s.obstacles) {
+    if (o.is_moving()) {
+      items.push_back({LegendItem::Mark::kDashed, "moving obstacle path",
+                       kMovingPathColour});
+      break;
+    }
+  }
+  for (const MapTrack& t : tracks) {
+    items.push_back({LegendItem::Mark::kTrack, t.label, t.colour});
+  }
+  return items;
+}
+
+// Where each legend entry goes: x in the image, y relative to the
 // scale bar; `lines` is how many lines were added below the first.
 struct LegendLayout {
   std::vector<cv::Point> at;
@@ -53,13 +84,13 @@ struct LegendLayout {
 
 // The legend follows the 5 m scale bar and wraps onto extra lines below
 // when the arena is too narrow for it (a 20 m wide road, three planners).
-LegendLayout LayOutLegend(const std::vector<MapTrack>& tracks,
+LegendLayout LayOutLegend(const std::vector<LegendItem>& items,
                           const MapStyle& style, int w) {
   const double k = style.pixels_per_metre;
   const int legend_x0 = style.margin + static_cast<int>(5 * k) + 50;
   LegendLayout legend;
   int lx = legend_x0, line = 0;
-  for (const MapTrack& t : tracks) {
+  for (const LegendItem& t : items) {
     int baseline = 0;
     const int width = 40 + cv::getTextSize(t.label, cv::FONT_HERSHEY_SIMPLEX,
                                            kLegendFont, 1, &baseline)
@@ -90,29 +121,58 @@ void DrawTerrain(cv::Mat& map, const Scenario& s, const MapStyle& style) {
   const cv::Point2d top_left = MapPixel(s, style, {0, s.arena_size.y()});
   const cv::Point2d bottom_right = MapPixel(s, style, {s.arena_size.x(), 0});
   // Ground and terrain, lightened so obstacles stand out.
-  cv::rectangle(map, top_left, bottom_right, ClassBgr(s.ground_class, 0.7),
-                cv::FILLED);
+  cv::rectangle(map, top_left, bottom_right,
+                ClassBgr(s.classes, s.ground_class, 0.7), cv::FILLED);
   for (const TerrainRegion& r : s.regions) {
     cv::fillPoly(
         map,
         std::vector<std::vector<cv::Point>>{PolygonPixels(s, style, r.polygon)},
-        ClassBgr(r.class_id, 0.45), cv::LINE_AA);
+        ClassBgr(s.classes, r.class_id, 0.45), cv::LINE_AA);
   }
   if (s.walls) {
-    cv::rectangle(map, top_left, bottom_right, ClassBgr(*FindClassId("wall")),
-                  3);
+    cv::rectangle(map, top_left, bottom_right,
+                  ClassBgr(s.classes, *FindClassId("wall")), 3);
+  }
+}
+
+// A dashed line from a to b (pixels), dashes `dash` px long.
+void DashedLine(cv::Mat& map, cv::Point2d a, cv::Point2d b,
+                const cv::Scalar& colour, double dash = 6.0) {
+  const double length = cv::norm(b - a);
+  const int pieces = std::max(1, static_cast<int>(length / dash));
+  for (int i = 0; i < pieces; i += 2) {
+    const cv::Point2d p = a + (b - a) * (static_cast<double>(i) / pieces);
+    const cv::Point2d q =
+        a + (b - a) * (std::min(i + 1.0, static_cast<double>(pieces)) / pieces);
+    cv::line(map, p, q, colour, 2, cv::LINE_AA);
+  }
+}
+
+// Where a moving obstacle goes: from its start to the first waypoint, then
+// round (loop) or back and forth along the waypoints, dashed, with an
+// arrow-like dot at every waypoint.
+void DrawMovingPath(cv::Mat& map, const Scenario& s, const MapStyle& style,
+                    const Obstacle& o) {
+  std::vector<cv::Point2d> path = {MapPixel(s, style, o.shape.center())};
+  for (const Eigen::Vector2d& p : o.motion->waypoints) {
+    path.push_back(MapPixel(s, style, p));
+  }
+  if (o.motion->loop && o.motion->waypoints.size() > 2) {
+    path.push_back(path[1]);
+  }
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    DashedLine(map, path[i], path[i + 1], kMovingPathColour);
+  }
+  for (size_t i = 1; i < path.size(); ++i) {
+    cv::circle(map, path[i], 3, kMovingPathColour, cv::FILLED, cv::LINE_AA);
   }
 }
 
 void DrawObstacles(cv::Mat& map, const Scenario& s, const MapStyle& style) {
   for (const Obstacle& o : s.obstacles) {
-    const cv::Scalar colour = ClassBgr(o.class_id);
+    const cv::Scalar colour = ClassBgr(s.classes, o.class_id);
     if (o.is_moving()) {
-      std::vector<cv::Point> path;
-      for (const Eigen::Vector2d& p : o.motion->waypoints) {
-        path.emplace_back(MapPixel(s, style, p));
-      }
-      cv::polylines(map, path, o.motion->loop, colour, 1, cv::LINE_AA);
+      DrawMovingPath(map, s, style, o);
     }
     const Shape& shape = o.shape;
     if (shape.is_circle()) {
@@ -162,25 +222,25 @@ void DrawStartAndGoal(cv::Mat& map, const Scenario& s, const MapStyle& style,
                       const Eigen::Vector3d& start,
                       const Eigen::Vector2d& goal) {
   const cv::Point2d sp = MapPixel(s, style, start.head<2>());
-  cv::circle(map, sp, 7, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
+  cv::circle(map, sp, kStartRadius, kStartColour, cv::FILLED, cv::LINE_AA);
   cv::line(
       map, sp,
       MapPixel(s, style,
                start.head<2>() + 0.8 * Eigen::Vector2d(std::cos(start.z()),
                                                        std::sin(start.z()))),
-      cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
+      kStartColour, 2, cv::LINE_AA);
   const cv::Point2d gp = MapPixel(s, style, goal);
   cv::circle(map, gp,
              std::max(3, static_cast<int>(s.episodes.goal_tolerance *
                                           style.pixels_per_metre)),
-             cv::Scalar(0, 0, 220), 2, cv::LINE_AA);
-  cv::circle(map, gp, 3, cv::Scalar(0, 0, 220), cv::FILLED, cv::LINE_AA);
+             kGoalColour, 2, cv::LINE_AA);
+  cv::circle(map, gp, 3, kGoalColour, cv::FILLED, cv::LINE_AA);
 }
 
 // The 5 m scale bar sits in the bottom margin of the arena; the legend's
 // first line continues it and further lines go below.
 void DrawScaleBarAndLegend(cv::Mat& map, const MapStyle& style, int arena_h,
-                           const std::vector<MapTrack>& tracks,
+                           const std::vector<LegendItem>& items,
                            const LegendLayout& legend) {
   const cv::Point bar0(style.margin, arena_h - style.margin / 2);
   const cv::Point bar1(
@@ -189,11 +249,28 @@ void DrawScaleBarAndLegend(cv::Mat& map, const MapStyle& style, int arena_h,
   cv::line(map, bar0, bar1, cv::Scalar(0, 0, 0), 2);
   cv::putText(map, "5 m", bar1 + cv::Point(6, 5), cv::FONT_HERSHEY_SIMPLEX,
               0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  for (size_t i = 0; i < tracks.size(); ++i) {
+  for (size_t i = 0; i < items.size(); ++i) {
     const int x = legend.at[i].x;
     const int y = bar0.y + legend.at[i].y;
-    cv::line(map, {x, y}, {x + 20, y}, tracks[i].colour, 3);
-    cv::putText(map, tracks[i].label, {x + 25, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
+    const LegendItem& item = items[i];
+    switch (item.mark) {
+      case LegendItem::Mark::kStart:
+        cv::circle(map, {x + 10, y}, kStartRadius - 1, item.colour, cv::FILLED,
+                   cv::LINE_AA);
+        break;
+      case LegendItem::Mark::kGoal:
+        cv::circle(map, {x + 10, y}, 7, item.colour, 2, cv::LINE_AA);
+        cv::circle(map, {x + 10, y}, 2, item.colour, cv::FILLED, cv::LINE_AA);
+        break;
+      case LegendItem::Mark::kDashed:
+        DashedLine(map, cv::Point2d(x, y), cv::Point2d(x + 20, y), item.colour,
+                   5.0);
+        break;
+      case LegendItem::Mark::kTrack:
+        cv::line(map, {x, y}, {x + 20, y}, item.colour, 3);
+        break;
+    }
+    cv::putText(map, item.label, {x + 25, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
                 kLegendFont, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
 }
@@ -208,14 +285,20 @@ cv::Mat RenderMap(const Scenario& s, const Eigen::Vector3d& start,
       static_cast<int>(std::ceil(s.arena_size.x() * k)) + 2 * style.margin;
   const int arena_h =
       static_cast<int>(std::ceil(s.arena_size.y() * k)) + 2 * style.margin;
-  const LegendLayout legend = LayOutLegend(tracks, style, w);
+  const std::vector<LegendItem> items = LegendItems(s, tracks);
+  const LegendLayout legend = LayOutLegend(items, style, w);
   const int h = arena_h + legend.lines * kLegendLine;
   cv::Mat map(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   DrawTerrain(map, s, style);
   DrawObstacles(map, s, style);
   DrawTracks(map, s, style, tracks);
   DrawStartAndGoal(map, s, style, start, goal);
-  DrawScaleBarAndLegend(map, style, arena_h, tracks, legend);
+  DrawScaleBarAndLegend(map, style, arena_h, items, legend);
+  if (!style.title.empty()) {
+    cv::putText(map, style.title, {style.margin, style.margin - 10},
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
+  }
   return map;
 }
 

@@ -22,12 +22,15 @@ struct MapStyle {
   double pixels_per_metre = 20.0;
   int margin = 30;  // px around the arena, for the scale bar and legend.
   bool show_footprint_at_end = true;
+  // Drawn above the arena, e.g. "env3, pair 7" (empty: none).
+  std::string title;
 };
 
 // A top-down map of a scenario: terrain, obstacles in their class colours
 // (moving ones at their start and with their paths dashed), the start
 // (green disc with a heading tick) and goal (red ring with the tolerance),
-// and every track. North (+y) is up. BGR.
+// and every track; a legend of all of these beside the 5 m scale bar, and
+// the style's title above. North (+y) is up. BGR.
 cv::Mat RenderMap(const Scenario& scenario, const Eigen::Vector3d& start,
                   const Eigen::Vector2d& goal,
                   const std::vector<MapTrack>& tracks,

@@ -12,6 +12,7 @@ add_library(povbench_report
   report_io.cc
   stats.cc
   summary.cc
+  html_page.cc
   table.cc)
 target_include_directories(povbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_report PUBLIC povbench_common

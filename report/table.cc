@@ -30,6 +30,29 @@ struct Cell {
 };
 using Row = std::vector<Cell>;
 
+std::string HtmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 std::string EscapeLatex(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -112,6 +135,29 @@ void RenderLatex(const std::vector<std::string>& header,
   out << "\\bottomrule\n\\end{tabular}\n";
 }
 
+// A sortable HTML table (the page's script sorts a column on a click of
+// its header by the number a cell starts with, or its text).
+void RenderHtml(const std::vector<std::string>& header,
+                const std::vector<Row>& rows, const std::vector<bool>& numeric,
+                std::ostream& out) {
+  out << "<table class=\"sortable\">\n<thead><tr>";
+  for (size_t i = 0; i < header.size(); ++i) {
+    out << "<th" << (numeric[i] ? " class=\"num\"" : "") << ">"
+        << HtmlEscape(header[i]) << "</th>";
+  }
+  out << "</tr></thead>\n<tbody>\n";
+  for (const Row& row : rows) {
+    out << "<tr>";
+    for (size_t i = 0; i < row.size(); ++i) {
+      const std::string t = HtmlEscape(row[i].text);
+      out << "<td" << (numeric[i] ? " class=\"num\"" : "") << ">"
+          << (row[i].best ? "<b>" + t + "</b>" : t) << "</td>";
+    }
+    out << "</tr>\n";
+  }
+  out << "</tbody></table>\n";
+}
+
 std::string Render(const std::vector<std::string>& header,
                    const std::vector<Row>& rows, TableFormat format,
                    const std::vector<bool>& numeric,
@@ -126,6 +172,9 @@ std::string Render(const std::vector<std::string>& header,
       break;
     case TableFormat::kLatex:
       RenderLatex(header, rows, numeric, group_starts, out);
+      break;
+    case TableFormat::kHtml:
+      RenderHtml(header, rows, numeric, out);
       break;
   }
   return out.str();
@@ -191,22 +240,86 @@ bool Shown(const MetricDef& m, const Report& report) {
   return false;
 }
 
-// The columns after n and success: the core metrics, the compute column
-// (nullptr), then the optional metrics this report has.
-std::vector<const MetricDef*> Columns(const Report& report) {
-  std::vector<const MetricDef*> columns;
+// A column of the long table after n and success: a metric of the metric
+// table, a compute clock, or an outcome's count.
+struct LongColumn {
+  enum class Kind { kMetric, kComputeWall, kComputeCpu, kOutcome };
+  Kind kind = Kind::kMetric;
+  const MetricDef* metric = nullptr;  // kMetric.
+  std::string outcome;                // kOutcome: its name in the report.
+  std::string header;
+};
+
+// Every outcome gets a column, so that a reader sees why episodes failed
+// without the JSON; outcomes of other code (a newer outcome name) follow
+// under their own names.
+std::string OutcomeHeader(const std::string& name) {
+  static const std::map<std::string, std::string> kHeaders = {
+      {"success", "Reached"},
+      {"collision", "Collided"},
+      {"stuck", "Stuck"},
+      {"timeout", "Timed out"},
+      {"planner_error", "Planner error"}};
+  const auto it = kHeaders.find(name);
+  if (it != kHeaders.end()) {
+    return it->second;
+  }
+  std::string header = name;
+  std::replace(header.begin(), header.end(), '_', ' ');
+  return header;
+}
+
+std::vector<std::string> OutcomeNames(const Report& report) {
+  std::vector<std::string> names = {"success", "collision", "stuck", "timeout",
+                                    "planner_error"};
+  for (const SummaryRow& s : report.summary) {
+    for (const auto& [name, count] : s.outcomes) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        names.push_back(name);
+      }
+    }
+  }
+  return names;
+}
+
+// The core metrics, the compute column(s) of `compute`, the optional
+// metrics this report has, then the outcome counts.
+std::vector<LongColumn> Columns(const Report& report, ComputeColumns compute) {
+  std::vector<LongColumn> columns;
   for (const MetricDef& m : EpisodeMetrics()) {
     if (m.column == Column::kCore) {
-      columns.push_back(&m);
+      columns.push_back(
+          {LongColumn::Kind::kMetric, &m, "", std::string(m.header)});
     }
   }
-  columns.push_back(nullptr);
+  if (compute != ComputeColumns::kCpu) {
+    columns.push_back({LongColumn::Kind::kComputeWall, nullptr, "",
+                       "Compute wall p50/p95 ms"});
+  }
+  if (compute != ComputeColumns::kWall) {
+    columns.push_back(
+        {LongColumn::Kind::kComputeCpu, nullptr, "", "Compute CPU p50/p95 ms"});
+  }
   for (const MetricDef& m : EpisodeMetrics()) {
     if (m.column != Column::kCore && Shown(m, report)) {
-      columns.push_back(&m);
+      columns.push_back(
+          {LongColumn::Kind::kMetric, &m, "", std::string(m.header)});
     }
   }
+  for (const std::string& name : OutcomeNames(report)) {
+    columns.push_back(
+        {LongColumn::Kind::kOutcome, nullptr, name, OutcomeHeader(name)});
+  }
   return columns;
+}
+
+int OutcomeCount(const SummaryRow& s, const std::string& name) {
+  for (const auto& [outcome, count] : s.outcomes) {
+    if (outcome == name) {
+      return count;
+    }
+  }
+  return 0;
 }
 
 // Whether a row has a value to show (and to compare) for the metric.
@@ -249,15 +362,61 @@ bool HasRepeats(const Report& report) {
   return false;
 }
 
-std::string LongTable(const Report& report, TableFormat format) {
-  const std::vector<const MetricDef*> columns = Columns(report);
+// A cell of `column` for row `s`, with the value MarkBest compares and
+// whether there is one.
+struct ColumnValue {
+  Cell cell;
+  double value = 0.0;
+  bool valid = true;
+};
+
+ColumnValue ValueOf(const LongColumn& column, const SummaryRow& s) {
+  switch (column.kind) {
+    case LongColumn::Kind::kMetric:
+      return {MetricCell(*column.metric, s),
+              s.Metric(column.metric->summary_key),
+              HasValue(*column.metric, s)};
+    case LongColumn::Kind::kComputeWall:
+      return {{Fixed(s.compute_p50_ms, 3) + " / " + Fixed(s.compute_p95_ms, 3)},
+              s.compute_p50_ms};
+    case LongColumn::Kind::kComputeCpu:
+      return {{Fixed(s.compute_cpu_p50_ms, 3) + " / " +
+               Fixed(s.compute_cpu_p95_ms, 3)},
+              s.compute_cpu_p50_ms};
+    case LongColumn::Kind::kOutcome: {
+      const int n = OutcomeCount(s, column.outcome);
+      return {{std::to_string(n)}, static_cast<double>(n)};
+    }
+  }
+  return {};
+}
+
+// Which way a column's best lies: +1 larger, -1 smaller, 0 not marked.
+int BestDirection(const LongColumn& column) {
+  switch (column.kind) {
+    case LongColumn::Kind::kMetric:
+      return column.metric->better == Better::kNone     ? 0
+             : column.metric->better == Better::kHigher ? 1
+                                                        : -1;
+    case LongColumn::Kind::kComputeWall:
+    case LongColumn::Kind::kComputeCpu:
+      return -1;
+    case LongColumn::Kind::kOutcome:
+      return 0;  // Counts: the success rate already marks the best.
+  }
+  return 0;
+}
+
+std::string LongTable(const Report& report, TableFormat format,
+                      ComputeColumns compute) {
+  const std::vector<LongColumn> columns = Columns(report, compute);
   // With repeats: pairs x trials, and the share of pairs whose trials
   // ended differently, as the last column.
   const bool repeats = HasRepeats(report);
   std::vector<std::string> header = {
       "Scenario", "Planner", repeats ? "Pairs x K" : "n", "Success [95% CI]"};
-  for (const MetricDef* m : columns) {
-    header.emplace_back(m ? m->header : "Compute p50/p95 ms");
+  for (const LongColumn& c : columns) {
+    header.push_back(c.header);
   }
   if (repeats) {
     header.emplace_back("Sensitivity");
@@ -285,12 +444,10 @@ std::string LongTable(const Report& report, TableFormat format) {
     values[3].push_back(s.success_rate);
     valid[3].push_back(true);
     for (size_t k = 0; k < columns.size(); ++k) {
-      const MetricDef* m = columns[k];
-      row.push_back(m ? MetricCell(*m, s)
-                      : Cell{Fixed(s.compute_p50_ms, 3) + " / " +
-                             Fixed(s.compute_p95_ms, 3)});
-      values[4 + k].push_back(m ? s.Metric(m->summary_key) : s.compute_p50_ms);
-      valid[4 + k].push_back(m ? HasValue(*m, s) : true);
+      ColumnValue v = ValueOf(columns[k], s);
+      row.push_back(std::move(v.cell));
+      values[4 + k].push_back(v.value);
+      valid[4 + k].push_back(v.valid);
     }
     if (repeats) {
       row.push_back({Fixed(s.sensitivity, 2)});
@@ -301,10 +458,10 @@ std::string LongTable(const Report& report, TableFormat format) {
   for (size_t g = 0; g + 1 < starts.size(); ++g) {
     MarkBest(&rows, values[3], starts[g], starts[g + 1], 3, true, valid[3]);
     for (size_t k = 0; k < columns.size(); ++k) {
-      const MetricDef* m = columns[k];
-      if (m == nullptr || m->better != Better::kNone) {
+      const int direction = BestDirection(columns[k]);
+      if (direction != 0) {
         MarkBest(&rows, values[4 + k], starts[g], starts[g + 1], 4 + k,
-                 m != nullptr && m->better == Better::kHigher, valid[4 + k]);
+                 direction > 0, valid[4 + k]);
       }
     }
   }
@@ -415,11 +572,24 @@ std::string TestsTable(const Report& report, TableFormat format) {
 }  // namespace
 
 std::string FormatTables(const Report& report, TableFormat format,
-                         TableLayout layout) {
-  std::string out = layout == TableLayout::kLong ? LongTable(report, format)
-                                                 : WideTable(report, format);
+                         TableLayout layout, ComputeColumns compute) {
+  std::string out = layout == TableLayout::kLong
+                        ? LongTable(report, format, compute)
+                        : WideTable(report, format);
   if (!report.comparisons.empty()) {
     out += format == TableFormat::kCsv ? "\n" : "\n";
+    if (format == TableFormat::kHtml) {
+      out +=
+          "<h2>Paired tests</h2>\n<p>McNemar's exact test on success, "
+          "Wilcoxon's signed-rank test on path length over the pairs both "
+          "completed" +
+          std::string(ComparesRepeats(report)
+                          ? "; with repeats the test of record is the paired "
+                            "sign-flip permutation test on per-pair success "
+                            "probabilities (last columns)"
+                          : "") +
+          ".</p>\n";
+    }
     if (format == TableFormat::kMarkdown) {
       out +=
           "Paired tests (McNemar exact on success, Wilcoxon signed-rank on "

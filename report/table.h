@@ -7,21 +7,28 @@
 
 namespace povbench {
 
-enum class TableFormat { kMarkdown, kCsv, kLatex };
+// kHtml: sortable <table>s for the results page (report/html_page.h).
+enum class TableFormat { kMarkdown, kCsv, kLatex, kHtml };
 // Long: a row per (scenario, planner) with every metric. Wide: a row per
 // planner, success rate and SPL per scenario in columns (for ablations and
 // sweeps with many variants).
 enum class TableLayout { kLong, kWide };
+// The compute column: per action, in wall time (what a robot waits for),
+// in the planner call's thread CPU time (what the gate compares, as a busy
+// machine does not inflate it), or both.
+enum class ComputeColumns { kWall, kCpu, kBoth };
 
 // The comparison tables of a report (docs/formats.md): per scenario
 // and planner, n, success rate with its Wilson 95 % interval, SPL, path
-// length over the pairs every planner completed, time to goal, collisions
-// and compute p50 / p95 per action, the best value of each column within a
+// length over the pairs every planner completed, time to goal, collisions,
+// compute p50 / p95 per action (wall, CPU or both), the optional metrics,
+// and the count of every outcome; the best value of each column within a
 // scenario marked (bold in Markdown and LaTeX, a `best` column in CSV);
 // then the paired tests (McNemar exact on success, Wilcoxon signed-rank on
 // path length).
 std::string FormatTables(const Report& report, TableFormat format,
-                         TableLayout layout = TableLayout::kLong);
+                         TableLayout layout = TableLayout::kLong,
+                         ComputeColumns compute = ComputeColumns::kWall);
 
 // Several reports side by side: their episodes in one report, a planner
 // that appears in more than one named `planner@label`.

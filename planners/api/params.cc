@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/fixed_text.h"
 #include "common/input_error.h"
 
 namespace povbench {
@@ -61,7 +62,7 @@ nlohmann::json CheckNumber(const ParamSpec& spec, const nlohmann::json& v) {
   }
   if (!(x >= spec.min_value && x <= spec.max_value)) {
     throw ParamError(spec.name,
-                     "value " + v.dump() + " is outside " + spec.RangeText());
+                     "value " + Rounded(x) + " is outside " + spec.RangeText());
   }
   if (spec.kind == ParamKind::kInteger) {
     return static_cast<int>(std::lround(x));

@@ -11,9 +11,9 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const std::vector<std::string> kCommands = {"gate",     "import", "merge",
-                                            "planners", "power",  "render",
-                                            "run",      "table",  "view"};
+const std::vector<std::string> kCommands = {
+    "gate",  "html",   "import", "merge", "planners",
+    "power", "render", "run",    "table", "view"};
 
 TEST(Help, EveryCommandHasHelpByAllThreeSpellings) {
   for (const std::string& command : kCommands) {

@@ -40,7 +40,10 @@ TEST(Render, MapHasTheSizeAndTheColoursAtKnownPlaces) {
       RenderMap(s, {2.0, 2.0, 0.0}, {18.0, 8.0}, {track}, style);
   ASSERT_FALSE(map.empty());
   EXPECT_EQ(map.cols, 20 * 20 + 2 * 30);
-  EXPECT_EQ(map.rows, 10 * 20 + 2 * 30);
+  // One legend line more: after the 5 m bar (at 30 + 100 + 50 px) "start"
+  // fits, "goal (success radius)" does not within 460 px, and the track
+  // follows it on the second line.
+  EXPECT_EQ(map.rows, 10 * 20 + 2 * 30 + 20);
   // The start marker is green, the goal's centre red, the obstacles in
   // their class colours, the ground a lightened grass.
   EXPECT_EQ(At(map, MapPixel(s, style, {2.0, 2.0})), cv::Vec3b(0, 160, 0));
@@ -68,7 +71,11 @@ TEST(Render, PlanningImageSitsBesideTheLabelView) {
       {"ahead", TraceFrame::kBody, {3.0, 0.0}, {255, 0, 0}, 4});
   const cv::Mat image = RenderPlanningImage(labels, o, trace);
   EXPECT_EQ(image.cols, 1280);
-  EXPECT_EQ(image.rows, 480);
+  // The images, then a legend strip of one 20 px row (hog, ahead and the
+  // shading: four entries fit a row of 1280 px) and 6 px.
+  EXPECT_EQ(image.rows, 480 + 20 + 6);
+  // The legend's first entry is hog's dot, drawn as the trace draws it.
+  EXPECT_EQ(image.at<cv::Vec3b>(480 + 10, 8 + 9), cv::Vec3b(255, 90, 0));
   EXPECT_EQ(image.at<cv::Vec3b>(200, 640 + 100), cv::Vec3b(255, 90, 0));
   const auto ahead = camera.ProjectGround({3.0, 0.0});
   EXPECT_EQ(image.at<cv::Vec3b>(static_cast<int>(ahead->y()),

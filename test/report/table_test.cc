@@ -32,6 +32,33 @@ TEST(Table, HandMadeReportMatchesTheGoldenFiles) {
   }
 }
 
+TEST(Table, TheComputeColumnSaysItsClockAndBothCanBeShown) {
+  const Report report = ReadReport(kData + "hand_report.json");
+  const std::string wall = FormatTables(report, TableFormat::kCsv);
+  EXPECT_NE(wall.find("Compute wall p50/p95 ms"), std::string::npos);
+  EXPECT_EQ(wall.find("Compute CPU"), std::string::npos);
+  const std::string both = FormatTables(
+      report, TableFormat::kCsv, TableLayout::kLong, ComputeColumns::kBoth);
+  EXPECT_NE(both.find("Compute wall p50/p95 ms,Compute CPU p50/p95 ms"),
+            std::string::npos);
+  const std::string cpu = FormatTables(
+      report, TableFormat::kCsv, TableLayout::kLong, ComputeColumns::kCpu);
+  EXPECT_EQ(cpu.find("Compute wall"), std::string::npos);
+}
+
+TEST(Table, EveryOutcomeHasAColumnAndUnknownOnesFollowByName) {
+  Report report = ReadReport(kData + "hand_report.json");
+  // hand_report.json: a ends 3 successes and 1 collision, b 3 successes
+  // and 1 timeout.
+  report.summary[1].outcomes.emplace_back("planner_timeout", 2);
+  const std::string csv = FormatTables(report, TableFormat::kCsv);
+  EXPECT_NE(csv.find("Reached,Collided,Stuck,Timed out,Planner error,"
+                     "planner timeout,best"),
+            std::string::npos);
+  EXPECT_NE(csv.find(",1.023 / 1.023,3,0,0,1,0,2,"), std::string::npos);
+  EXPECT_NE(csv.find(",0.204 / 0.204,3,1,0,0,0,0,"), std::string::npos);
+}
+
 TEST(Table, NumbersByHand) {
   const Report report = ReadReport(kData + "hand_report.json");
   ASSERT_EQ(report.summary.size(), 2u);  // One scenario: no "all" row.
@@ -92,7 +119,7 @@ TEST(Table, OffNavigableAndBarnColumnsWhenTheReportHasThem) {
       {{{"class", "road"}, {"polygon", {{0, 0}, {1, 0}, {1, 1}}}}});
   Summarize(&report);
   const std::string table = FormatTables(report, TableFormat::kMarkdown);
-  EXPECT_NE(table.find("| Compute p50/p95 ms | Off-nav m | BARN score |"),
+  EXPECT_NE(table.find("| Compute wall p50/p95 ms | Off-nav m | BARN score |"),
             std::string::npos)
       << table;
   // Fewer metres off is best, a higher BARN score is best.

@@ -52,17 +52,55 @@ nlohmann::json ApplyOverrides(nlohmann::json document,
   return document;
 }
 
-uint8_t ReadClassId(const JsonNode& node) {
+uint8_t ReadClassId(const JsonNode& node, const ClassSet& classes) {
   const std::string name = node.String();
-  const auto id = FindClassId(name);
+  const auto id = classes.Find(name);
   if (!id) {
-    node.Fail("unknown class \"" + name + "\" (known: " + KnownClassNames() +
-              ")");
+    node.Fail("unknown class \"" + name + "\" (known: " + classes.KnownNames() +
+              "; a scenario may declare its own in \"classes\")");
   }
   return *id;
 }
 
 namespace {
+
+// `classes`: [{"name", "colour": [r, g, b], "navigable"}], each a name no
+// built-in class has, at most 192 of them (ids 64..255).
+ClassSet ReadDeclaredClasses(const JsonNode& node) {
+  std::vector<DeclaredClass> declared;
+  for (const JsonNode& c : node.Elements()) {
+    c.ExpectOnlyKeys({"name", "colour", "navigable"});
+    DeclaredClass d;
+    d.name = c.At("name").String();
+    if (d.name.empty()) {
+      c.At("name").Fail("must not be empty");
+    }
+    if (ClassSet(declared).Find(d.name)) {
+      c.At("name").Fail("\"" + d.name +
+                        "\" is already a class (built-in or declared)");
+    }
+    if (c.Has("colour")) {
+      const JsonNode colour = c.At("colour");
+      if (colour.ArraySize() != 3) {
+        colour.Fail("expected [r, g, b], each 0..255");
+      }
+      for (size_t k = 0; k < 3; ++k) {
+        const int v = colour.At(k).Int();
+        if (v < 0 || v > 255) {
+          colour.At(k).Fail("must be within [0, 255]");
+        }
+        d.rgb[k] = static_cast<uint8_t>(v);
+      }
+    }
+    d.navigable = c.BoolOr("navigable", false);
+    declared.push_back(std::move(d));
+  }
+  if (declared.size() > 256u - kFirstDeclaredClass) {
+    node.Fail("at most " + std::to_string(256 - kFirstDeclaredClass) +
+              " declared classes");
+  }
+  return ClassSet(std::move(declared));
+}
 
 // More trials than this per pair is a mistake, not a study.
 constexpr int kMaxRepeats = 1000;
@@ -200,13 +238,13 @@ void ReadArena(const JsonNode& arena, Scenario* s) {
 void ReadGround(const JsonNode& ground, Scenario* s) {
   ground.ExpectOnlyKeys({"class", "regions"});
   if (ground.Has("class")) {
-    s->ground_class = ReadClassId(ground.At("class"));
+    s->ground_class = ReadClassId(ground.At("class"), s->classes);
   }
   if (ground.Has("regions")) {
     for (const JsonNode& r : ground.At("regions").Elements()) {
       r.ExpectOnlyKeys({"class", "polygon", "name"});
       TerrainRegion region;
-      region.class_id = ReadClassId(r.At("class"));
+      region.class_id = ReadClassId(r.At("class"), s->classes);
       region.polygon = ReadSimplePolygon(r.At("polygon"));
       ExpectInsideArena(*s, r.At("polygon"), region.polygon, "the region");
       s->regions.push_back(std::move(region));
@@ -214,13 +252,13 @@ void ReadGround(const JsonNode& ground, Scenario* s) {
   }
 }
 
-// The navigable classes: as listed, or the ground and every terrain
-// class.
+// The navigable classes: as listed, or the ground, every terrain class and
+// the declared classes that say they are navigable.
 void ReadNavigable(const JsonNode& root, Scenario* s) {
   if (root.Has("navigable")) {
     const JsonNode navigable = root.At("navigable");
     for (const JsonNode& n : navigable.Elements()) {
-      const uint8_t id = ReadClassId(n);
+      const uint8_t id = ReadClassId(n, s->classes);
       if (id == kSkyClass) {
         n.Fail("sky can never be navigable");
       }
@@ -230,11 +268,18 @@ void ReadNavigable(const JsonNode& root, Scenario* s) {
   } else {
     // Default: the ground and every terrain class are navigable.
     s->navigable[s->ground_class] = true;
-    s->navigable_names.emplace_back(ClassById(s->ground_class).name);
+    s->navigable_names.push_back(s->classes.Name(s->ground_class));
     for (const TerrainRegion& r : s->regions) {
       if (!s->navigable[r.class_id]) {
         s->navigable[r.class_id] = true;
-        s->navigable_names.emplace_back(ClassById(r.class_id).name);
+        s->navigable_names.push_back(s->classes.Name(r.class_id));
+      }
+    }
+    for (const DeclaredClass& d : s->classes.declared()) {
+      const uint8_t id = *s->classes.Find(d.name);
+      if (d.navigable && !s->navigable[id]) {
+        s->navigable[id] = true;
+        s->navigable_names.push_back(d.name);
       }
     }
   }
@@ -287,7 +332,7 @@ Scenario ParseScenario(const nlohmann::json& document,
   const JsonNode root(document, file, "");
   root.ExpectOnlyKeys({"schema", "name", "description", "arena", "ground",
                        "navigable", "obstacles", "generate", "episodes",
-                       "pairs", "robot", "camera", "barn"});
+                       "pairs", "robot", "camera", "barn", "classes"});
   Scenario s;
   s.file = file;
   s.source_json = document;
@@ -302,6 +347,9 @@ Scenario ParseScenario(const nlohmann::json& document,
   }
   s.description = root.StringOr("description", "");
 
+  if (root.Has("classes")) {
+    s.classes = ReadDeclaredClasses(root.At("classes"));
+  }
   ReadArena(root.At("arena"), &s);
 
   if (root.Has("robot"))

@@ -77,8 +77,10 @@ struct BarnSpec {
 inline constexpr double kBarnTopSpeed = 2.0;  // m/s, the Jackal's.
 double BarnScore(double reference_length_m, bool success, double time_s);
 
-// A class name at `node` as its id; an unknown name fails naming the known.
-uint8_t ReadClassId(const JsonNode& node);
+// A class name at `node` as its id among the built-in classes and the
+// scenario's declared ones; an unknown name fails naming the known.
+// (Suite-level specs, such as segmentation models, know the built-in ones.)
+uint8_t ReadClassId(const JsonNode& node, const ClassSet& classes = ClassSet());
 
 struct StartGoal {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  // x, y, yaw.
@@ -93,6 +95,7 @@ struct Scenario {
   bool walls = true;
   double wall_height = 1.5;
   double wall_thickness = 0.5;
+  ClassSet classes;          // The built-in classes and the declared ones.
   uint8_t ground_class = 1;  // grass
   std::vector<TerrainRegion> regions;
   NavigableTable navigable{};

@@ -1,5 +1,10 @@
 #include "world/scenario/scenario_readers.h"
 
+#include <algorithm>
+#include <map>
+#include <vector>
+
+#include "common/fixed_text.h"
 #include "world/scenario/poisson_disk.h"
 
 namespace povbench {
@@ -9,7 +14,7 @@ using Eigen::Vector2d;
 double Positive(const JsonNode& node) {
   const double x = node.Number();
   if (!(x > 0.0)) {
-    node.Fail("must be > 0 (got " + node.raw().dump() + ")");
+    node.Fail("must be > 0 (got " + Rounded(x) + ")");
   }
   return x;
 }
@@ -17,7 +22,7 @@ double Positive(const JsonNode& node) {
 double NonNegative(const JsonNode& node) {
   const double x = node.Number();
   if (x < 0.0) {
-    node.Fail("must be >= 0 (got " + node.raw().dump() + ")");
+    node.Fail("must be >= 0 (got " + Rounded(x) + ")");
   }
   return x;
 }
@@ -37,7 +42,7 @@ void ReadNonNegative(const JsonNode& node, std::string_view key, double* x) {
 Vector2d PositiveRange(const JsonNode& node) {
   const Vector2d r = node.Range();
   if (!(r.x() > 0.0)) {
-    node.Fail("must be > 0 (got " + node.raw().dump() + ")");
+    node.Fail("must be > 0 (got " + Rounded(r.x()) + ")");
   }
   return r;
 }
@@ -62,9 +67,9 @@ void ExpectInsideArena(const Scenario& s, const JsonNode& node,
   for (const Vector2d& p : points) {
     if (!s.Contains(p, -1e-9)) {
       node.Fail(what + " reaches outside the arena [0, " +
-                std::to_string(s.arena_size.x()) + "] x [0, " +
-                std::to_string(s.arena_size.y()) + "] at (" +
-                std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")");
+                Rounded(s.arena_size.x()) + "] x [0, " +
+                Rounded(s.arena_size.y()) + "] at (" + Rounded(p.x()) + ", " +
+                Rounded(p.y()) + ")");
     }
   }
 }
@@ -85,10 +90,39 @@ Motion ReadMotion(const JsonNode& node, const Scenario& s) {
   return m;
 }
 
-GeneratedClass ReadGeneratedClass(const JsonNode& node) {
+// The keys that describe one shape; a key of another shape on it (a
+// `radius` on a box) is an error naming its JSON path, not silently
+// ignored. Unknown shapes are left to the caller's message.
+void ExpectShapeKeys(const JsonNode& node, const std::string& shape) {
+  static const std::map<std::string, std::vector<std::string>> kKeys = {
+      {"circle", {"center", "radius"}},
+      {"box", {"center", "size", "yaw"}},
+      {"polygon", {"points"}}};
+  const auto own = kKeys.find(shape);
+  if (own == kKeys.end()) {
+    return;
+  }
+  for (const auto& [other, keys] : kKeys) {
+    for (const std::string& key : keys) {
+      const bool mine = std::find(own->second.begin(), own->second.end(),
+                                  key) != own->second.end();
+      if (!mine && node.Has(key)) {
+        std::string allowed;
+        for (const std::string& k : own->second) {
+          allowed += (allowed.empty() ? "" : ", ") + k;
+        }
+        node.At(key).Fail("does not belong to a " + shape +
+                          " (its keys: " + allowed + ")");
+      }
+    }
+  }
+}
+
+GeneratedClass ReadGeneratedClass(const JsonNode& node, const Scenario& s) {
   GeneratedClass c;
-  c.class_id = ReadClassId(node.At("class"));
+  c.class_id = ReadClassId(node.At("class"), s.classes);
   const std::string shape = node.StringOr("shape", "circle");
+  ExpectShapeKeys(node, shape);
   if (shape == "circle") {
     c.shape = ShapeKind::kCircle;
     c.radius = PositiveRange(node.At("radius"));
@@ -112,6 +146,7 @@ Obstacle ReadObstacle(const JsonNode& node, const Scenario& s) {
   Obstacle o;
   o.source = node.path();
   const std::string shape = node.At("shape").String();
+  ExpectShapeKeys(node, shape);
   if (shape == "circle") {
     const Vector2d center = node.At("center").Vec2();
     o.shape = Shape::MakeCircle(center, Positive(node.At("radius")));
@@ -130,7 +165,7 @@ Obstacle ReadObstacle(const JsonNode& node, const Scenario& s) {
                           "\" (known: circle, box, polygon)");
   }
   o.height = Positive(node.At("height"));
-  o.class_id = ReadClassId(node.At("class"));
+  o.class_id = ReadClassId(node.At("class"), s.classes);
   ExpectInsideArena(s, node, o.shape.ExtentPoints(), "the obstacle");
   if (node.Has("motion")) {
     o.motion = ReadMotion(node.At("motion"), s);
@@ -169,13 +204,13 @@ std::vector<Obstacle> RunGenerator(const JsonNode& node, const Scenario& s) {
     for (const JsonNode& c : node.At("classes").Elements()) {
       c.ExpectOnlyKeys(
           {"class", "shape", "radius", "size", "height", "weight"});
-      spec.classes.push_back(ReadGeneratedClass(c));
+      spec.classes.push_back(ReadGeneratedClass(c, s));
     }
     if (spec.classes.empty()) {
       node.At("classes").Fail("needs at least one class");
     }
   } else {
-    spec.classes.push_back(ReadGeneratedClass(node));
+    spec.classes.push_back(ReadGeneratedClass(node, s));
   }
   spec.attempts = node.IntOr("attempts", spec.attempts);
   spec.fill_darts = node.IntOr("fill_darts", spec.fill_darts);

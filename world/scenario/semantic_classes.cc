@@ -47,4 +47,40 @@ std::string KnownClassNames() {
   return names;
 }
 
+const DeclaredClass* ClassSet::Declared(uint8_t id) const {
+  const size_t k = static_cast<size_t>(id) - kFirstDeclaredClass;
+  return id >= kFirstDeclaredClass && k < declared_.size() ? &declared_[k]
+                                                           : nullptr;
+}
+
+std::optional<uint8_t> ClassSet::Find(std::string_view name) const {
+  if (const auto id = FindClassId(name)) {
+    return id;
+  }
+  for (size_t k = 0; k < declared_.size(); ++k) {
+    if (declared_[k].name == name) {
+      return static_cast<uint8_t>(kFirstDeclaredClass + k);
+    }
+  }
+  return std::nullopt;
+}
+
+std::string ClassSet::Name(uint8_t id) const {
+  const DeclaredClass* d = Declared(id);
+  return d ? d->name : std::string(ClassById(id).name);
+}
+
+std::array<uint8_t, 3> ClassSet::Rgb(uint8_t id) const {
+  const DeclaredClass* d = Declared(id);
+  return d ? d->rgb : ClassById(id).rgb;
+}
+
+std::string ClassSet::KnownNames() const {
+  std::string names = KnownClassNames();
+  for (const DeclaredClass& d : declared_) {
+    names += ", " + d.name;
+  }
+  return names;
+}
+
 }  // namespace povbench

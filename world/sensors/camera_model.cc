@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/fixed_text.h"
+
 namespace povbench {
 
 using Eigen::Vector2d;
@@ -52,7 +54,7 @@ CameraModel::CameraModel(const CameraSpec& spec) : spec_(spec) {
       throw std::invalid_argument(
           "pitch_deg and the vertical field of view make rays point "
           "backwards (pitch_deg=" +
-          std::to_string(spec.pitch_deg) + ")");
+          Rounded(spec.pitch_deg) + ")");
     }
   }
 }

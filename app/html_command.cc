@@ -1,0 +1,58 @@
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli_args.h"
+#include "app/commands.h"
+#include "report/html_page.h"
+#include "report/report.h"
+
+namespace povbench {
+
+const CommandSpec& HtmlCommandSpec() {
+  static const CommandSpec spec{
+      .name = "html",
+      .usage = {"html R.json... --out results.html [--labels A,B]"},
+      .summary =
+          "one self-contained HTML results page: sortable table, "
+          "paired tests, figures, every episode with its map and a "
+          "replay",
+      .details =
+          "The page needs no network (inline SVG and plain JavaScript, no "
+          "third-party script). Several reports go side by side, as in "
+          "`povbench table`. Maps come from the report's context.scenarios; "
+          "trajectories from reports run with --trajectories (else maps "
+          "show start and goal).",
+      .options = {
+          {.name = "out",
+           .value_name = "results.html",
+           .help = "the page to write (required)"},
+          {.name = "labels",
+           .value_name = "A,B",
+           .default_text = "the reports' file names",
+           .help = "names of several reports on the page"},
+      }};
+  return spec;
+}
+
+int RunHtmlCommand(const std::vector<std::string>& argv) {
+  const CliArgs args(HtmlCommandSpec(), argv);
+  const auto out = args.Value("out");
+  if (!out || args.positional().empty()) {
+    args.FailUsage("usage: povbench html R.json... --out results.html");
+  }
+  std::vector<Report> reports;
+  std::vector<std::string> labels;
+  const std::vector<std::string> given = args.List("labels");
+  for (size_t i = 0; i < args.positional().size(); ++i) {
+    reports.push_back(ReadReport(args.positional()[i]));
+    labels.push_back(
+        i < given.size()
+            ? given[i]
+            : std::filesystem::path(args.positional()[i]).stem().string());
+  }
+  WriteFileAtomically(*out, HtmlResultsPage(reports, labels));
+  std::cout << "wrote " << *out << "\n";
+  return 0;
+}
+
+}  // namespace povbench
