@@ -334,9 +334,13 @@ size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
       }
     }
     if (frame.size() != size) {
-      cv::copyMakeBorder(frame, frame, 0, size.height - frame.rows, 0,
-                         size.width - frame.cols, cv::BORDER_CONSTANT,
-                         cv::Scalar(255, 255, 255));
+      // Every frame of the first one's size: pad, or (a frame that grew)
+      // keep its top left.
+      cv::Mat fitted(size, CV_8UC3, cv::Scalar(255, 255, 255));
+      const cv::Rect common(0, 0, std::min(size.width, frame.cols),
+                            std::min(size.height, frame.rows));
+      frame(common).copyTo(fitted(common));
+      frame = fitted;
     }
     writer.write(frame);
   }

@@ -151,9 +151,11 @@ cv::Mat Legend(const PlannerTrace& trace, int width, bool shaded) {
   }
   const int row_height = 20;
   const int per_row = std::max(1, width / 260);
-  const int rows = (static_cast<int>(entries.size()) + per_row - 1) / per_row;
-  cv::Mat legend(std::max(1, rows) * row_height + 6, width, CV_8UC3,
-                 cv::Scalar(30, 30, 30));
+  // At least three rows, so that the images of one episode keep one size
+  // while marks come and go (a video's frames must).
+  const int rows =
+      std::max(3, (static_cast<int>(entries.size()) + per_row - 1) / per_row);
+  cv::Mat legend(rows * row_height + 6, width, CV_8UC3, cv::Scalar(30, 30, 30));
   for (size_t i = 0; i < entries.size(); ++i) {
     const int x = 8 + static_cast<int>(i % per_row) * (width / per_row);
     const int y = 14 + static_cast<int>(i / per_row) * row_height;

@@ -71,9 +71,10 @@ TEST(Render, PlanningImageSitsBesideTheLabelView) {
       {"ahead", TraceFrame::kBody, {3.0, 0.0}, {255, 0, 0}, 4});
   const cv::Mat image = RenderPlanningImage(labels, o, trace);
   EXPECT_EQ(image.cols, 1280);
-  // The images, then a legend strip of one 20 px row (hog, ahead and the
-  // shading: four entries fit a row of 1280 px) and 6 px.
-  EXPECT_EQ(image.rows, 480 + 20 + 6);
+  // The images, then a legend strip of at least three 20 px rows (hog,
+  // ahead and the shading fit the first: four entries a row of 1280 px)
+  // and 6 px.
+  EXPECT_EQ(image.rows, 480 + 3 * 20 + 6);
   // The legend's first entry is hog's dot, drawn as the trace draws it.
   EXPECT_EQ(image.at<cv::Vec3b>(480 + 10, 8 + 9), cv::Vec3b(255, 90, 0));
   EXPECT_EQ(image.at<cv::Vec3b>(200, 640 + 100), cv::Vec3b(255, 90, 0));
