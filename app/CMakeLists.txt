@@ -2,9 +2,12 @@
 # the progress bar and interrupts. The only folder that knows option names.
 add_library(povbench_app
   cli_args.cc
+  command_spec.cc
   commands.cc
+  data_paths.cc
   export_command.cc
   gate_command.cc
+  html_command.cc
   import_barn_command.cc
   import_command.cc
   interrupt.cc

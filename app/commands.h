@@ -3,13 +3,30 @@
 #include <string>
 #include <vector>
 
+#include "app/command_spec.h"
+
 namespace povbench {
 
 // Dispatches `povbench COMMAND ...`; with no command, the main job.
 int RunCommand(const std::vector<std::string>& args);
 
 // One function per command (one file each: app/COMMAND_command.cc); each
-// takes the arguments after the command's name.
+// takes the arguments after the command's name, and each command declares
+// its usage and options once (its COMMANDCommandSpec), from which both its
+// parsing and its help come.
+
+const CommandSpec& RunCommandSpec();
+const CommandSpec& MergeCommandSpec();
+const CommandSpec& PlannersCommandSpec();
+const CommandSpec& GateCommandSpec();
+const CommandSpec& TableCommandSpec();
+const CommandSpec& PowerCommandSpec();
+const CommandSpec& ImportCommandSpec();
+const CommandSpec& RenderCommandSpec();
+const CommandSpec& ViewCommandSpec();
+const CommandSpec& HtmlCommandSpec();
+const CommandSpec& ExportCommandSpec();
+const CommandSpec& ImportBarnCommandSpec();
 
 // `povbench run FILE... [options]`: runs suites or scenarios.
 int RunRunCommand(const std::vector<std::string>& argv);
@@ -40,6 +57,9 @@ int RunImportBarnCommand(const std::vector<std::string>& argv);
 // run again from the report's echo of its suite (runs are deterministic),
 // so a failed episode renders straight from the report line that names it.
 int RunRenderCommand(const std::vector<std::string>& argv);
+// `povbench html R.json... --out results.html`: the results page
+// (report/html_page.h).
+int RunHtmlCommand(const std::vector<std::string>& argv);
 // `povbench view SCENARIO.json --pose x,y,yaw --out DIR`: what the camera
 // sees with the robot's body origin at the pose.
 int RunViewCommand(const std::vector<std::string>& argv);

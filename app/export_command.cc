@@ -10,13 +10,40 @@
 
 namespace povbench {
 
+const CommandSpec& ExportCommandSpec() {
+  static const CommandSpec spec{
+      .name = "export",
+      .usage = {"export --barn R.json [--planner P] [--out results.txt]"},
+      .summary =
+          "a report of BARN worlds as the lines BARN's report_test.py reads "
+          "(world succeeded collided timeout time metric) and its summary "
+          "line",
+      .details =
+          "The summary averages per world, then over worlds, as "
+          "report_test.py does (docs/studies.md).",
+      .options = {
+          {.name = "barn",
+           .value_name = "R.json",
+           .help = "the report to export (required)"},
+          {.name = "planner",
+           .value_name = "P",
+           .default_text = "every planner of the report",
+           .help = "the planner whose episodes to export"},
+          {.name = "out",
+           .value_name = "results.txt",
+           .default_text = "stdout",
+           .help = "write the lines to a file (needs one planner)"},
+      }};
+  return spec;
+}
+
 int RunExportCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("export", argv, {{"barn"}, {"planner"}, {"out"}});
+  const CliArgs args(ExportCommandSpec(), argv);
   const auto file = args.Value("barn");
   if (!file || !args.positional().empty()) {
-    args.Fail("arguments",
-              "usage: povbench export --barn REPORT.json [--planner P] "
-              "[--out results.txt]");
+    args.FailUsage(
+        "usage: povbench export --barn REPORT.json [--planner P] "
+        "[--out results.txt]");
   }
   const Report report = ReadReport(*file);
   std::vector<std::string> planners;

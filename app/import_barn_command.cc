@@ -88,11 +88,31 @@ void ImportWorld(const fs::path& checkout, int n, const fs::path& out) {
 
 }  // namespace
 
+const CommandSpec& ImportBarnCommandSpec() {
+  static const CommandSpec spec{
+      .name = "import-barn",
+      .usage = {"import-barn BARN_CHECKOUT --out DIR"},
+      .summary =
+          "every BARN world of a checkout of the challenge's repository as a "
+          "scenario, and the suites barn-test.json (its test protocol) and "
+          "barn-all.json",
+      .details =
+          "BARN_CHECKOUT holds jackal_helper/worlds/BARN/world_N.world and "
+          "path_files/path_N.npy; worlds missing from it are named on one "
+          "line and the suites hold those present.",
+      .options = {
+          {.name = "out",
+           .value_name = "DIR",
+           .help = "the folder to write the scenarios and suites to "
+                   "(required)"},
+      }};
+  return spec;
+}
+
 int RunImportBarnCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("import-barn", argv, {{"out"}});
+  const CliArgs args(ImportBarnCommandSpec(), argv);
   if (args.positional().size() != 1 || !args.Has("out")) {
-    args.Fail("arguments",
-              "usage: povbench import-barn BARN_CHECKOUT --out DIR");
+    args.FailUsage("usage: povbench import-barn BARN_CHECKOUT --out DIR");
   }
   const fs::path checkout = args.positional()[0];
   const fs::path out = *args.Value("out");

@@ -6,6 +6,22 @@
 
 namespace povbench {
 
+OptionSpec PluginOption() {
+  return {.name = "plugin",
+          .repeatable = true,
+          .value_name = "LIB.so",
+          .help = "load the planner types of a plugin (docs/planners.md)"};
+}
+
+OptionSpec PythonOption() {
+  return {.name = "python",
+          .repeatable = true,
+          .value_name = "module:Class",
+          .help =
+              "load a Python planner class, a subclass of "
+              "povbench.Planner (docs/python.md)"};
+}
+
 PlannerRegistry RegistryWithPlugins(const CliArgs& args,
                                     const std::vector<std::string>& files,
                                     const std::vector<std::string>& more) {

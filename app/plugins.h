@@ -8,6 +8,11 @@
 
 namespace povbench {
 
+// `--plugin lib.so`, as every command that loads planners declares it.
+OptionSpec PluginOption();
+// `--python module:Class`, likewise (docs/python.md).
+OptionSpec PythonOption();
+
 // The built-in planners, those of every `--plugin lib.so` given, and the
 // Python planner classes of every `--python module:Class` given, of the
 // suite `files`' {"python": "module:Class"} entries and of `python`.

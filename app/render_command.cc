@@ -25,13 +25,9 @@ namespace povbench {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: povbench render map R.json --episode SCENARIO:PAIR [--planners "
-    "a,b] [--repeat R] --out FILE.png\n"
-    "       povbench render tick R.json --episode SCENARIO:PAIR:PLANNER --tick "
-    "T [--repeat R] --out FILE.png\n"
-    "       povbench render video R.json --episode SCENARIO:PAIR [--planners "
-    "a,b] [--repeat R] --out FILE.mp4\n"
-    "       povbench render scenario SCENARIO.json [--pair K] --out FILE.png";
+    "usage: povbench render map|tick|video R.json --episode "
+    "SCENARIO:PAIR[:PLANNER] --out FILE, or render scenario S.json --out "
+    "FILE.png";
 
 struct EpisodeRef {
   std::string scenario;
@@ -168,9 +164,13 @@ class Renderer {
         }
         cv::Mat image = RenderPlanningImage(
             t.frame ? t.frame->labels : cv::Mat(), *t.observation, *t.trace);
-        cv::putText(image, variant.name + "  t = " + Seconds(t.time),
-                    {8, image.rows - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6,
-                    cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+        // Top left of the camera's label view (the legend is below).
+        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, 22},
+                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3,
+                    cv::LINE_AA);
+        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, 22},
+                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
+                    cv::LINE_AA);
         if (t.tick <= wanted || wanted < 0) {
           replay.tick_image = image;  // The wanted tick, or the last before.
         }
@@ -205,6 +205,11 @@ class Renderer {
     }
     MapStyle style;
     style.pixels_per_metre = pixels_per_metre;
+    style.title = ref_.scenario + ", pair " + std::to_string(ref_.pair) +
+                  (ref_.repeat > 0 ? ", trial " + std::to_string(ref_.repeat)
+                                   : std::string()) +
+                  "  (t <= " + Seconds(std::min(until_s, LastTime(replays))) +
+                  ")";
     const EpisodePair& p = prepared_.pairs[pair_];
     return RenderMap(prepared_.scenario, p.start, p.goal, tracks, style);
   }
@@ -212,6 +217,14 @@ class Renderer {
   const PreparedScenario& prepared() const { return prepared_; }
 
  private:
+  static double LastTime(const std::vector<Replay>& replays) {
+    double t = 0.0;
+    for (const Replay& r : replays) {
+      t = std::max(t, r.result.time_s);
+    }
+    return t;
+  }
+
   static std::string Seconds(double t) {
     char text[32];
     std::snprintf(text, sizeof(text), "%.1f s", t);
@@ -294,6 +307,10 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
   }
   MapStyle style;
   style.pixels_per_metre = args.IntOr("scale", 20);
+  style.title =
+      scenario.name + (args.Has("pair")
+                           ? ", pair " + std::to_string(args.IntOr("pair", 0))
+                           : std::string());
   Write(out, RenderMap(scenario, start, goal, {}, style));
   return 0;
 }
@@ -327,15 +344,30 @@ size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
     ticks = std::max(ticks, r.ticks.size());
   }
   cv::VideoWriter writer;
+  cv::Size size;
   for (size_t t = 0; t < ticks; ++t) {
-    const cv::Mat frame = VideoFrame(renderer, replays, t, dt, scale);
+    cv::Mat frame = VideoFrame(renderer, replays, t, dt, scale);
     if (!writer.isOpened()) {
+      // H.264 (libx264 through OpenCV's FFmpeg backend) plays in browsers
+      // and on GitHub, and is several times smaller than MPEG-4 Part 2;
+      // its 4:2:0 chroma needs even sides.
+      size = cv::Size(frame.cols + frame.cols % 2, frame.rows + frame.rows % 2);
       writer.open(out, cv::CAP_FFMPEG,
-                  cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                  frame.size());
+                  cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
       if (!writer.isOpened()) {
-        throw InputError(out, "", "cannot open the video writer (mp4v)");
+        throw InputError(out, "",
+                         "cannot open an H.264 video writer (OpenCV's FFmpeg "
+                         "backend with libx264)");
       }
+    }
+    if (frame.size() != size) {
+      // Every frame of the first one's size: pad, or (a frame that grew)
+      // keep its top left.
+      cv::Mat fitted(size, CV_8UC3, cv::Scalar(255, 255, 255));
+      const cv::Rect common(0, 0, std::min(size.width, frame.cols),
+                            std::min(size.height, frame.rows));
+      frame(common).copyTo(fitted(common));
+      frame = fitted;
     }
     writer.write(frame);
   }
@@ -345,20 +377,68 @@ size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
 
 }  // namespace
 
+const CommandSpec& RenderCommandSpec() {
+  static const CommandSpec spec{
+      .name = "render",
+      .usage =
+          {"render map R.json --episode SCENARIO:PAIR [--planners A,B] --out "
+           "FILE.png",
+           "render tick R.json --episode SCENARIO:PAIR:PLANNER --tick T --out "
+           "FILE.png",
+           "render video R.json --episode SCENARIO:PAIR [--planners A,B] "
+           "--out FILE.mp4",
+           "render scenario SCENARIO.json [--pair K] --out FILE.png"},
+      .summary =
+          "top-down maps with trajectories, the planning image of a "
+          "tick, episode videos (H.264), a scenario's map",
+      .details =
+          "Episodes are run again from the report's echo of its suite (runs "
+          "are deterministic), so a failed episode renders straight from "
+          "the report line that names it (SCENARIO:PAIR:PLANNER); a warning "
+          "says when a replay ends otherwise than the report.",
+      .options = {
+          {.name = "episode",
+           .value_name = "SCENARIO:PAIR[:PLANNER]",
+           .help = "the episode (map, tick, video; the planner is required "
+                   "for tick)"},
+          {.name = "out",
+           .value_name = "FILE",
+           .help = "the image (.png, .jpg) or video (.mp4) to write "
+                   "(required)"},
+          {.name = "planners",
+           .value_name = "A,B",
+           .default_text = "every variant of the report",
+           .help = "the planners drawn (map, video)"},
+          {.name = "tick",
+           .value_name = "T",
+           .default_text = "0",
+           .help = "the control tick drawn (tick); past the end, the last"},
+          {.name = "repeat",
+           .value_name = "R",
+           .default_text = "0",
+           .help = "the trial of the pair (reports with repeats)"},
+          {.name = "scale",
+           .value_name = "PX",
+           .default_text = "20, 16 for video",
+           .help = "pixels per metre of the map"},
+          {.name = "fps",
+           .value_name = "N",
+           .default_text = "the control rate, 10: real time",
+           .help = "video frames per second (one frame per tick)"},
+          {.name = "pair",
+           .value_name = "K",
+           .default_text = "none: no start or goal",
+           .help = "the pair whose start and goal are drawn (scenario)"},
+          PluginOption(),
+          PythonOption(),
+      }};
+  return spec;
+}
+
 int RunRenderCommand(const std::vector<std::string>& argv) {
-  const CliArgs args("render", argv,
-                     {{"episode"},
-                      {"planners"},
-                      {"tick"},
-                      {"out"},
-                      {"scale"},
-                      {"fps"},
-                      {"pair"},
-                      {"repeat"},
-                      {"plugin", true, true},
-                      {"python", true, true}});
+  const CliArgs args(RenderCommandSpec(), argv);
   if (args.positional().size() != 2 || !args.Has("out")) {
-    args.Fail("arguments", kUsage);
+    args.FailUsage(kUsage);
   }
   const std::string what = args.positional()[0];
   const std::string out = *args.Value("out");
@@ -370,7 +450,9 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
     return RenderScenario(args, out);
   }
   if (what != "map" && what != "tick" && what != "video") {
-    args.Fail("arguments", "unknown render \"" + what + "\"\n" + kUsage);
+    args.FailUsage("unknown render \"" + what +
+                   "\" (known: map, tick, video, "
+                   "scenario)");
   }
   Renderer renderer(args, args.positional()[1]);
   const EpisodeRef ref = ParseEpisode(args, what == "tick");

@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "common/fixed_text.h"
 #include "engine/compute_timer.h"
 #include "engine/episode_stepper.h"
 
@@ -20,7 +21,7 @@ std::string FormatSeconds(double s) {
 }  // namespace
 
 std::string CallLimitReason(const WallLimits& limits, double took_s) {
-  std::string took = took_s > 0.0 ? std::to_string(took_s) + " s" : "longer";
+  std::string took = took_s > 0.0 ? Rounded(took_s) + " s" : "longer";
   return "a planner call took " + took +
          ", beyond limits.call_s = " + FormatSeconds(limits.call_s);
 }
