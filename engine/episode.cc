@@ -120,7 +120,8 @@ class EpisodeRun {
     obs_.omega = world_.measured_omega();
     obs_.goal_body = odometry_.GoalInBody();
     if (renderer_) {
-      renderer_->Render(world_, *setup_.terrain, &frame_);
+      renderer_->Render(world_, *setup_.terrain, &frame_,
+                        FrameParts{.depth = needs_.depth});
       const cv::Mat& labels = segmentation_.Apply(frame_.labels, &rng_);
       obs_.labels = needs_.labels ? labels : cv::Mat();
       if (needs_.mask) {

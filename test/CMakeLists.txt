@@ -33,6 +33,11 @@ if(POVBENCH_BUILD_TESTS)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endfunction()
   povbench_test_binary(povbench-world-tests world)
+  # The camera as it was before issue 17, the reference the renderer must
+  # match pixel for pixel (test/world/sensors/reference_camera_test.cc).
+  target_sources(povbench-world-tests PRIVATE
+    world/sensors/reference_camera_renderer.cc)
+  target_link_libraries(povbench-world-tests PRIVATE box2d::box2d)
   povbench_test_binary(povbench-planners-tests planners)
   povbench_test_binary(povbench-report-tests report)
   povbench_test_binary(povbench-engine-tests engine)

@@ -24,6 +24,7 @@ add_library(povbench_world
   scenario/scenario_readers.cc
   scenario/semantic_classes.cc
   sensors/camera_renderer.cc
+  sensors/obstacle_fan.cc
   sensors/odometry.cc
   sensors/segmentation.cc
   sensors/sensor_specs.cc

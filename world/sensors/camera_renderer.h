@@ -7,6 +7,7 @@
 
 #include "world/scenario/semantic_classes.h"
 #include "world/sensors/camera_model.h"
+#include "world/sensors/obstacle_fan.h"
 #include "world/sim/terrain_map.h"
 #include "world/sim/world.h"
 
@@ -19,6 +20,13 @@ struct CameraFrame {
   cv::Mat depth;
 };
 
+// Which images Render() writes: the labels always (the segmentation model
+// and the mask come from them), the depth only when asked for (a planner's
+// needs().depth), since it is most of a frame's bytes.
+struct FrameParts {
+  bool depth = true;
+};
+
 // The ray-cast pinhole camera. Obstacles are vertical prisms of their
 // height; a pixel sees the first prism its 3-D ray enters (its side, or its
 // top when the ray comes down onto it), else the ground and the terrain
@@ -26,58 +34,71 @@ struct CameraFrame {
 //
 // How: the camera is fixed on the robot, so each pixel's azimuth, its
 // slope (height change per horizontal metre) and its ground distance are
-// constants, computed once. Each frame casts a fan of 2-D rays through
-// Box2D's broad-phase, one per azimuth bin, collecting every obstacle
-// interval [enter, exit] along it; each pixel then walks the few intervals
-// of its bin. A ray stops early behind an obstacle that is taller than
-// every pixel ray of its bin at that distance, since nothing behind it can
-// be seen.
+// constants, computed once. Each frame casts a fan of 2-D rays
+// (ObstacleFan), one per azimuth bin, collecting every obstacle interval
+// along it. The image is then made in bands of a few rows, bottom up, so
+// that what a band writes stays in the cache: the band starts as its
+// background (the ground, or the terrain class where the ray meets it,
+// below the horizon; the sky above); then each bin's pixels in the band,
+// in rising slope, walk the bin's intervals. A ray of a higher slope
+// passes over everything a lower one of its bin passed over, so each bin
+// keeps one pointer into its intervals that, while slopes rise, only moves
+// forward: about one step a pixel instead of one per interval in front.
 class CameraRenderer {
  public:
   // `fan_rays` 0 means one ray per image column.
   explicit CameraRenderer(const CameraModel& camera, int fan_rays = 0);
 
   // Renders the view from the robot's current pose. Not thread-safe: each
-  // thread uses its own renderer.
-  void Render(const World& world, const TerrainMap& terrain,
-              CameraFrame* frame);
+  // thread uses its own renderer. Without `parts.depth`, frame->depth is
+  // left as it was.
+  void Render(const World& world, const TerrainMap& terrain, CameraFrame* frame,
+              FrameParts parts = {});
 
   const CameraModel& camera() const { return camera_; }
 
  private:
-  // An obstacle along a fan ray, as the range of pixel slopes (height
-  // change per horizontal metre) whose 3-D rays it stops: slopes in
-  // [lowest, side] hit its side at `enter`; slopes in (side, highest] come
-  // down onto its top. Rays below `lowest` meet the ground first.
-  struct Interval {
-    float enter;  // Horizontal distance from the camera, m.
-    float height;
-    float lowest;
-    float side;
-    float highest;
-    uint8_t class_id;
+  static constexpr int kBandRows = 8;
+
+  // A pixel of a bin: where it is in the image (row-major), its slope and
+  // 1 / the horizontal length of its ray direction (optical component 1),
+  // which turns horizontal distance into optical depth.
+  struct BinPixel {
+    uint32_t index;
+    float slope;
+    float inverse_horizontal;
+  };
+  // Where a bin's walk of its intervals stands: the pointer and the slope
+  // of the last pixel that moved it (a lower slope starts again).
+  struct BinWalk {
+    uint32_t next;
+    float slope;
+    float lowest;   // Lower rays meet the ground before any interval.
+    float highest;  // The highest slope any interval of the bin stops.
   };
 
-  void CastFan(const World& world);
+  void SortPixelsIntoBands(const std::vector<uint16_t>& pixel_ray,
+                           const std::vector<float>& slope, int fan_rays);
+  void FillBackground(const World& world, const TerrainMap& terrain,
+                      int first_row, int end_row, CameraFrame* frame,
+                      bool depth) const;
+  template <bool kDepth>
+  void WalkBand(int band, CameraFrame* frame);
 
   CameraModel camera_;
-  int fan_rays_;
-  double azimuth_min_ = 0.0;
-  double azimuth_step_ = 0.0;
-  // Per pixel, row-major: its fan ray. Per row and per column: the ray
-  // direction in B is (row_forward_[v], -column_offset_[u], row_down_[v])
-  // (optical component 1), from which slope, depth and ground point follow.
-  std::vector<uint16_t> pixel_ray_;
-  std::vector<float> pixel_slope_;
-  std::vector<float> pixel_inverse_horizontal_;
+  // Per row and per column: the ray direction in B is (row_forward_[v],
+  // -column_offset_[u], row_down_[v]) (optical component 1), from which
+  // slope, depth and ground point follow.
   std::vector<float> row_forward_;
   std::vector<float> row_down_;
   std::vector<float> column_offset_;
-  // Per fan ray.
-  std::vector<double> ray_azimuth_;
-  std::vector<float> ray_max_slope_;
-  std::vector<uint32_t> ray_begin_;  // Into intervals_, size fan_rays_ + 1.
-  std::vector<Interval> intervals_;
+  // Every pixel once, by band (bottom up), then fan ray, then slope: the
+  // pixels of band b and ray k are run_begin_[b * rays + k] ..
+  // run_begin_[b * rays + k + 1].
+  std::vector<BinPixel> band_pixels_;
+  std::vector<uint32_t> run_begin_;
+  ObstacleFan fan_;
+  std::vector<BinWalk> walks_;  // Per fan ray, per frame.
 };
 
 // The navigability mask (255 navigable, 0 not) of a label image.
