@@ -42,17 +42,19 @@ std::vector<double> Samples(double lo, double hi, int n) {
 }
 
 // Candidate (cv, cw): its arc's poses (into *poses), clearance and, when
-// it cannot stop before the first contact, its rejection.
+// it cannot stop before the first contact, its rejection. `turns` are
+// cw's headings at the roll-out times (motion::TurnAt), one per pose.
 Candidate RollOut(const DwaConfig& config, const RobotSpec& robot, double dt,
-                  double cv, double cw, double hx, double hy,
-                  const ObstacleField& field, std::vector<FootprintPose>* poses,
+                  double cv, double cw, const motion::ArcTurn* turns, double hx,
+                  double hy, const ObstacleField& field,
+                  std::vector<FootprintPose>* poses,
                   std::vector<double>* clearances) {
   const int steps = static_cast<int>(poses->size());
   Candidate c;
   c.v = cv;
   c.omega = cw;
   for (int k = 0; k < steps; ++k) {
-    (*poses)[k] = ArcPose(cv, cw, (k + 1) * config.sim_dt);
+    (*poses)[k] = motion::ArcPose(cv, turns[k], (k + 1) * config.sim_dt);
   }
   const int contact =
       field.Clearances(*poses, hx, hy, config.clearance_cap, clearances);
@@ -193,11 +195,21 @@ DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
   std::vector<FootprintPose> poses(steps);
   std::vector<double> clearances;
   const CriticContext context{goal, robot.v_max, nullptr};
+  const std::vector<double> omegas =
+      Samples(window.omega_lo, window.omega_hi, config.omega_samples);
+  // The headings along each omega's arcs, shared by every v sample.
+  std::vector<motion::ArcTurn> turns;
+  turns.reserve(omegas.size() * steps);
+  for (double cw : omegas) {
+    for (int k = 0; k < steps; ++k) {
+      turns.push_back(motion::TurnAt(cw, (k + 1) * config.sim_dt));
+    }
+  }
   for (double cv : Samples(window.v_lo, window.v_hi, config.v_samples)) {
-    for (double cw :
-         Samples(window.omega_lo, window.omega_hi, config.omega_samples)) {
-      const Candidate c = RollOut(config, robot, dt, cv, cw, hx, hy, field,
-                                  &poses, &clearances);
+    for (size_t iw = 0; iw < omegas.size(); ++iw) {
+      const double cw = omegas[iw];
+      const Candidate c = RollOut(config, robot, dt, cv, cw, &turns[iw * steps],
+                                  hx, hy, field, &poses, &clearances);
       decision.rejected_collision += c.rejection == Rejection::kCollision;
       const Trajectory t{cv, cw, &poses, c.clearance};
       for (const Critic& critic : critics) {

@@ -13,6 +13,20 @@ FootprintPose ArcPose(double v, double omega, double t) {
   return {r * std::sin(yaw), r * (1.0 - std::cos(yaw)), yaw};
 }
 
+ArcTurn TurnAt(double omega, double t) {
+  const double yaw = omega * t;
+  return {omega, yaw, std::sin(yaw), std::cos(yaw)};
+}
+
+FootprintPose ArcPose(double v, const ArcTurn& turn, double t) {
+  if (std::abs(turn.omega) < 1e-9) {
+    return {v * t, 0.0, 0.0, 1.0, 0.0};  // cos 0 and sin 0, exactly.
+  }
+  const double r = v / turn.omega;
+  return {r * turn.sin_yaw, r * (1.0 - turn.cos_yaw), turn.yaw, turn.cos_yaw,
+          turn.sin_yaw};
+}
+
 }  // namespace povbench::motion
 
 namespace povbench::motion {

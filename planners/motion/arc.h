@@ -8,6 +8,19 @@ namespace povbench::motion {
 // unicycle arc, in closed form (a straight line when omega = 0).
 FootprintPose ArcPose(double v, double omega, double t);
 
+// The heading part of ArcPose(v, omega, t), which does not depend on v:
+// DWA rolls out every v sample on the same omega samples and times, so it
+// computes the sine and cosine once per omega and time.
+struct ArcTurn {
+  double omega;
+  double yaw;
+  double sin_yaw;
+  double cos_yaw;
+};
+ArcTurn TurnAt(double omega, double t);
+// Exactly ArcPose(v, omega, t) for turn = TurnAt(omega, t).
+FootprintPose ArcPose(double v, const ArcTurn& turn, double t);
+
 }  // namespace povbench::motion
 
 namespace povbench::motion {

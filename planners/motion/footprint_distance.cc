@@ -29,6 +29,14 @@ Vector2d ToFootprint(const FootprintPose& pose, const Vector2d& p) {
 double RectPointDistance(double hx, double hy, const Vector2d& local) {
   const double dx = std::max(std::abs(local.x()) - hx, 0.0);
   const double dy = std::max(std::abs(local.y()) - hy, 0.0);
+  // hypot(d, 0) is exactly d: most points lie beside or ahead of the
+  // rectangle, and hypot is slow.
+  if (dx == 0.0) {
+    return dy;
+  }
+  if (dy == 0.0) {
+    return dx;
+  }
   return std::hypot(dx, dy);
 }
 

@@ -14,6 +14,11 @@ namespace povbench::motion {
 struct FootprintPose {
   FootprintPose() = default;
   FootprintPose(double x_in, double y_in, double yaw_in);
+  // With the yaw's cosine and sine already known (they must be
+  // std::cos(yaw_in) and std::sin(yaw_in)).
+  FootprintPose(double x_in, double y_in, double yaw_in, double cos_in,
+                double sin_in)
+      : x(x_in), y(y_in), yaw(yaw_in), cos_yaw(cos_in), sin_yaw(sin_in) {}
 
   double x = 0.0;
   double y = 0.0;
