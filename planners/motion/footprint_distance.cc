@@ -1,8 +1,10 @@
 #include "planners/motion/footprint_distance.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace povbench::motion {
 
@@ -48,7 +50,7 @@ double SegmentPointDistance(const Vector2d& a, const Vector2d& b,
   return (a + t * ab - p).norm();
 }
 
-bool PointInConvex(const std::vector<Vector2d>& polygon, const Vector2d& p) {
+bool PointInConvex(std::span<const Vector2d> polygon, const Vector2d& p) {
   // Counter-clockwise polygon: p is inside when left of every edge.
   const size_t n = polygon.size();
   for (size_t i = 0; i < n; ++i) {
@@ -87,12 +89,22 @@ double FootprintCircleDistance(const FootprintPose& pose, double hx, double hy,
 
 double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
                                 const std::vector<Vector2d>& polygon) {
-  // In the footprint's frame: the rectangle's corners, CCW.
-  std::vector<Vector2d> local;
-  local.reserve(polygon.size());
-  for (const Vector2d& p : polygon) {
-    local.push_back(ToFootprint(pose, p));
+  // In the footprint's frame (on the stack for the usual few vertices:
+  // this runs once per pose and polygon of every DWA arc).
+  constexpr size_t kOnStack = 16;
+  std::array<Vector2d, kOnStack> small;
+  std::vector<Vector2d> large;
+  if (polygon.size() > kOnStack) {
+    large.resize(polygon.size());
   }
+  const std::span<Vector2d> local =
+      polygon.size() > kOnStack
+          ? std::span<Vector2d>(large)
+          : std::span<Vector2d>(small.data(), polygon.size());
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    local[i] = ToFootprint(pose, polygon[i]);
+  }
+  // The rectangle's corners, CCW.
   const Vector2d rect[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
   double best = std::numeric_limits<double>::infinity();
   const size_t n = local.size();
