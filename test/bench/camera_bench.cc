@@ -12,12 +12,15 @@ namespace povbench {
 namespace {
 
 void RenderFrames(benchmark::State& state, const std::vector<std::string>& envs,
-                  FrameParts parts) {
+                  FrameParts parts, int width, int height) {
   std::vector<BenchScene> scenes;
   for (const std::string& env : envs) {
     scenes.push_back(LoadBenchScene(env));
   }
-  CameraRenderer renderer{CameraModel(scenes[0].scenario.camera)};
+  CameraSpec spec = scenes[0].scenario.camera;
+  spec.width = width;
+  spec.height = height;
+  CameraRenderer renderer{CameraModel(spec)};
   CameraFrame frame;
   size_t i = 0;
   for (auto _ : state) {
@@ -33,18 +36,31 @@ void RenderFrames(benchmark::State& state, const std::vector<std::string>& envs,
 const bool kRegistered = [] {
   benchmark::RegisterBenchmark("BM_CameraRender/640x480", RenderFrames,
                                std::vector<std::string>{"env3", "env5"},
-                               FrameParts{})
+                               FrameParts{}, 640, 480)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark(
-      "BM_CameraRender/640x480/labels_only", RenderFrames,
-      std::vector<std::string>{"env3", "env5"}, FrameParts{.depth = false})
+  benchmark::RegisterBenchmark("BM_CameraRender/640x480/labels_only",
+                               RenderFrames,
+                               std::vector<std::string>{"env3", "env5"},
+                               FrameParts{.depth = false}, 640, 480)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_CameraRender/640x480/env3", RenderFrames,
-                               std::vector<std::string>{"env3"}, FrameParts{})
+                               std::vector<std::string>{"env3"}, FrameParts{},
+                               640, 480)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_CameraRender/640x480/env5", RenderFrames,
-                               std::vector<std::string>{"env5"}, FrameParts{})
+                               std::vector<std::string>{"env5"}, FrameParts{},
+                               640, 480)
       ->Unit(benchmark::kMillisecond);
+  // The cost curve against image size (scripts/cost_curves).
+  for (const auto& [w, h] :
+       {std::pair{160, 120}, {320, 240}, {640, 480}, {960, 720}, {1280, 960}}) {
+    benchmark::RegisterBenchmark(
+        ("BM_CameraRender/size/" + std::to_string(w) + "x" + std::to_string(h))
+            .c_str(),
+        RenderFrames, std::vector<std::string>{"env3", "env5"}, FrameParts{}, w,
+        h)
+        ->Unit(benchmark::kMillisecond);
+  }
   return true;
 }();
 
