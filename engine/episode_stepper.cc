@@ -111,7 +111,8 @@ void EpisodeStepper::Sense() {
   obs_.goal_body = odometry_.GoalInBody();
   obs_.odometry = odometry_.believed();
   if (renderer_) {
-    renderer_->Render(world_, *setup_.terrain, &frame_);
+    renderer_->Render(world_, *setup_.terrain, &frame_,
+                      FrameParts{.depth = needs_.depth});
     const cv::Mat& labels = segmentation_.Apply(frame_.labels, &rng_);
     obs_.labels = needs_.labels ? labels : cv::Mat();
     if (needs_.mask) {

@@ -25,6 +25,7 @@ add_library(povbench_world
   scenario/semantic_classes.cc
   sensors/camera_renderer.cc
   sensors/laser_scanner.cc
+  sensors/obstacle_fan.cc
   sensors/odometry.cc
   sensors/segmentation.cc
   sensors/sensor_specs.cc
