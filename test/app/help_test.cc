@@ -75,7 +75,8 @@ TEST(Help, RunListsEveryOptionItAccepts) {
     start = end;
     ++count;
   }
-  EXPECT_EQ(count, 14);
+  EXPECT_EQ(count,
+            16);  // run declares 16 options, --python and --isolate among them.
   EXPECT_THAT(help.out, HasSubstr("(default: reports/latest.json)"));
 }
 
