@@ -1,5 +1,6 @@
 #include "app/commands.h"
 
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -42,10 +43,14 @@ void PrintUsage(std::ostream& out) {
          "(scenarios/suites/paper.json,\nfound beside the binary's "
          "installation or repository), writes\nreports/latest.json and "
          "prints the table; it takes run's options.\n\ncommands:\n";
+  // The summaries start one column after the longest command's name.
+  size_t column = 0;
   for (const auto& [name, command] : Commands()) {
-    const std::string left = "  " + name;
-    out << left << std::string(left.size() < 12 ? 12 - left.size() : 1, ' ')
-        << Wrap(command.spec().summary, 12) << "\n";
+    column = std::max(column, name.size() + 4);
+  }
+  for (const auto& [name, command] : Commands()) {
+    out << "  " << name << std::string(column - 2 - name.size(), ' ')
+        << Wrap(command.spec().summary, column) << "\n";
   }
   out << "\n`povbench help COMMAND` or `povbench COMMAND --help` lists a "
          "command's\noptions with their defaults. Exit status: 0 done, 1 a "

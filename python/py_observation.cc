@@ -43,6 +43,19 @@ py::object ImageView(const cv::Mat& image, py::handle owner) {
 
 namespace {
 
+// The scan's ranges as a read-only float32 (beams,) view, or None.
+py::object ScanView(const LaserScan* scan, py::handle owner) {
+  if (scan == nullptr) {
+    return py::none();
+  }
+  py::array view = py::array_t<float>(
+      {static_cast<py::ssize_t>(scan->ranges.size())},
+      {static_cast<py::ssize_t>(sizeof(float))}, scan->ranges.data(), owner);
+  py::detail::array_proxy(view.ptr())->flags &=
+      ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return view;
+}
+
 TraceFrame FrameFromName(const std::string& name) {
   if (name == "image") {
     return TraceFrame::kImage;
@@ -195,6 +208,28 @@ void BindObservation(py::module_& m) {
             return ImageView(self.cast<O&>().get().depth, self);
           },
           "float32 (H, W) metres along the optical axis, 0 = no return")
+      .def_property_readonly(
+          "scan",
+          [](py::object self) {
+            return ScanView(self.cast<O&>().get().scan, self);
+          },
+          "float32 (beams,) laser ranges in metres from the sensor, beam k "
+          "at bearing scan_angles[k]; inf: no return, NaN: a dropout; None "
+          "unless needs() names \"laser\"")
+      .def_property_readonly(
+          "scan_angles",
+          [](const O& o) -> py::object {
+            const LaserScan* scan = o.get().scan;
+            if (scan == nullptr) {
+              return py::none();
+            }
+            std::vector<double> angles(scan->ranges.size());
+            for (size_t k = 0; k < angles.size(); ++k) {
+              angles[k] = scan->spec.angle(static_cast<int>(k));
+            }
+            return py::array_t<double>(angles.size(), angles.data());
+          },
+          "float64 (beams,) each beam's bearing in the body frame, rad")
       .def_property_readonly(
           "goal",
           [](const O& o) {

@@ -30,7 +30,8 @@ SharedPyObject Share(py::object object) {
   });
 }
 
-// The images a planner's needs() names ("mask", "labels", "depth").
+// The sensors a planner's needs() names ("mask", "labels", "depth",
+// "laser").
 PlannerNeeds ReadNeeds(const py::object& instance) {
   PlannerNeeds needs;
   for (const py::handle item : instance.attr("needs")()) {
@@ -41,9 +42,11 @@ PlannerNeeds ReadNeeds(const py::object& instance) {
       needs.labels = true;
     } else if (name == "depth") {
       needs.depth = true;
+    } else if (name == "laser") {
+      needs.laser = true;
     } else {
       throw std::invalid_argument("needs() names \"" + name +
-                                  "\"; known: mask, labels, depth");
+                                  "\"; known: mask, labels, depth, laser");
     }
   }
   return needs;

@@ -67,6 +67,22 @@ class Recorder(povbench.Planner):
         raise RuntimeError("enough")
 
 
+class LaserRecorder(povbench.Planner):
+    """Keeps a copy of its first scan and the beams' bearings."""
+    name = "py-laser-recorder"
+    seen = []
+
+    def needs(self):
+        return ("laser",)
+
+    def act(self, obs):
+        if not LaserRecorder.seen:
+            LaserRecorder.seen.append({
+                "scan": obs.scan.copy(), "angles": obs.scan_angles,
+                "writeable": obs.scan.flags.writeable, "mask": obs.mask})
+        raise RuntimeError("enough")
+
+
 class TmpDir(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory(prefix="povbench-py-")
@@ -163,6 +179,35 @@ class ObservationTest(TmpDir):
         self.assertFalse(seen["owns"])
         with self.assertRaises(RuntimeError):
             seen["view"].mask
+
+    def test_laser_scan_is_the_hand_computed_one(self):
+        # An empty 20 x 10 m walled arena, the robot at (5, 5) facing +x:
+        # the sensor is 0.12 m ahead (the Jackal default), at (5.12, 5).
+        path = os.path.join(self.dir, "laser.json")
+        with open(path, "w") as f:
+            json.dump({"schema": "povbench.scenario/1", "name": "laser",
+                       "arena": {"size": [20, 10], "walls": True},
+                       "ground": {"class": "grass"}, "navigable": ["grass"],
+                       "pairs": [{"start": [5, 5, 0], "goal": [15, 5]}]}, f)
+        LaserRecorder.seen.clear()
+        povbench.run_episode(path, "py-laser-recorder", pair=0,
+                             python=[LaserRecorder])
+        seen = LaserRecorder.seen[0]
+        scan, angles = seen["scan"], seen["angles"]
+        self.assertEqual(scan.shape, (720,))
+        self.assertEqual(scan.dtype, np.float32)
+        self.assertFalse(seen["writeable"])
+        self.assertIsNone(seen["mask"])  # Only what needs() names.
+        self.assertAlmostEqual(angles[0], -0.75 * math.pi, places=12)
+        self.assertAlmostEqual(angles[-1], 0.75 * math.pi, places=12)
+        for k in (100, 300, 359, 360, 500, 700):
+            a = angles[k]
+            # The first wall face the beam meets: x = 20 or 0, y = 10 or 0.
+            tx = (20 - 5.12) / math.cos(a) if math.cos(a) > 1e-9 else (
+                -5.12 / math.cos(a) if math.cos(a) < -1e-9 else math.inf)
+            ty = 5 / abs(math.sin(a)) if abs(math.sin(a)) > 1e-9 else math.inf
+            self.assertAlmostEqual(float(scan[k]), min(tx, ty), delta=2e-3,
+                                   msg=f"beam {k}")
 
     def test_goal_is_in_the_body_frame(self):
         Recorder.seen.clear()
