@@ -158,7 +158,7 @@ int RunViewCommand(const std::vector<std::string>& argv) {
   const Eigen::Vector3d pose = ViewPose(args, scenario);
   const TerrainMap terrain(scenario);
   const World world(scenario, {pose.x(), pose.y(), pose.z()});
-  CameraRenderer renderer{CameraModel(scenario.camera)};
+  CameraRenderer renderer{scenario.camera};
   CameraFrame frame;
   renderer.Render(world, terrain, &frame);
   const cv::Mat mask = NavigabilityMask(frame.labels, scenario.navigable);

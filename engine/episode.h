@@ -24,6 +24,9 @@ namespace povbench {
 struct EpisodeSetup {
   const Scenario* scenario = nullptr;
   const TerrainMap* terrain = nullptr;
+  // The camera's precomputed tables, shared by the scenario's episodes;
+  // null: the episode builds its own.
+  std::shared_ptr<const CameraTables> camera_tables;
   EpisodePair pair;
   std::string planner_name;
   SegmentationSpec segmentation;

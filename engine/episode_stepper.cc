@@ -59,7 +59,10 @@ EpisodeStepper::EpisodeStepper(const EpisodeSetup& setup,
       meter_(scenario_.episodes, start_.xy(), setup.pair.goal, control_dt_),
       result_(UnstartedEpisode(setup)) {
   if (needs_.camera()) {
-    renderer_ = std::make_unique<CameraRenderer>(camera_);
+    const bool shared = setup.camera_tables != nullptr &&
+                        setup.camera_tables->spec == scenario_.camera;
+    renderer_ = shared ? std::make_unique<CameraRenderer>(setup.camera_tables)
+                       : std::make_unique<CameraRenderer>(scenario_.camera);
   }
   if (needs_.laser) {
     laser_ = std::make_unique<LaserScanner>(scenario_.laser);

@@ -19,6 +19,7 @@ PreparedScenario PrepareScenario(const SuiteScenario& s, uint64_t suite_seed) {
   const ShortestPathPlanner planner(p.scenario,
                                     p.scenario.robot.InscribedRadius());
   p.pairs = MakePairs(p.scenario, planner);
+  p.camera_tables = MakeCameraTables(p.scenario.camera);
   return p;
 }
 
@@ -33,6 +34,7 @@ EpisodeSetup MakeEpisodeSetup(const Suite& suite, const PreparedScenario& ps,
   EpisodeSetup setup;
   setup.scenario = &ps.scenario;
   setup.terrain = ps.terrain.get();
+  setup.camera_tables = ps.camera_tables;
   setup.pair = ps.pairs[pair];
   setup.planner_name = variant.name;
   setup.segmentation = suite.segmentation;

@@ -17,6 +17,8 @@ struct PreparedScenario {
   Scenario scenario;
   std::unique_ptr<TerrainMap> terrain;
   std::vector<EpisodePair> pairs;
+  // Built once here rather than per episode (a tenth of a short episode).
+  std::shared_ptr<const CameraTables> camera_tables;
 };
 
 // A run seed other than 0 draws other pairs: it is mixed into the

@@ -82,6 +82,29 @@ double FootprintPointDistance(const FootprintPose& pose, double hx, double hy,
   return RectPointDistance(hx, hy, ToFootprint(pose, point));
 }
 
+double FootprintPointDistanceBelow(const FootprintPose& pose, double hx,
+                                   double hy, const Vector2d& point,
+                                   double bound) {
+  const Vector2d local = ToFootprint(pose, point);
+  // hypot(dx, dy) >= max(dx, dy), rounding included (it is monotone and
+  // exact on an axis).
+  const double dx = std::max(std::abs(local.x()) - hx, 0.0);
+  const double dy = std::max(std::abs(local.y()) - hy, 0.0);
+  if (std::max(dx, dy) >= bound) {
+    return bound;
+  }
+  if (dx == 0.0 || dy == 0.0) {
+    return std::max(dx, dy);  // What RectPointDistance returns there.
+  }
+  // sqrt(dx^2 + dy^2) is within 3 ulp of the true distance and hypot
+  // within 1, so an estimate that far above the bound proves hypot is too.
+  const double estimate = std::sqrt(dx * dx + dy * dy);
+  if (estimate >= bound * (1.0 + 1e-15)) {
+    return bound;
+  }
+  return std::hypot(dx, dy);
+}
+
 double FootprintCircleDistance(const FootprintPose& pose, double hx, double hy,
                                const Vector2d& center, double radius) {
   return std::max(0.0, FootprintPointDistance(pose, hx, hy, center) - radius);

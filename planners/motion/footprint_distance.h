@@ -31,6 +31,13 @@ struct FootprintPose {
 // touch or overlap.
 double FootprintPointDistance(const FootprintPose& pose, double hx, double hy,
                               const Eigen::Vector2d& point);
+// FootprintPointDistance where it is below `bound`, else some value not
+// below it: std::min(bound, this) is exactly std::min(bound,
+// FootprintPointDistance). Skips the slow hypot of a point off a corner
+// when its distance along one axis alone reaches the bound.
+double FootprintPointDistanceBelow(const FootprintPose& pose, double hx,
+                                   double hy, const Eigen::Vector2d& point,
+                                   double bound);
 double FootprintCircleDistance(const FootprintPose& pose, double hx, double hy,
                                const Eigen::Vector2d& center, double radius);
 double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,

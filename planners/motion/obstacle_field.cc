@@ -53,7 +53,8 @@ double PointObstacleField::Clearance(const FootprintPose& pose, double hx,
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       for (int i : cells_[static_cast<size_t>(y) * nx_ + x]) {
-        best = std::min(best, FootprintPointDistance(pose, hx, hy, points_[i]));
+        best = std::min(
+            best, FootprintPointDistanceBelow(pose, hx, hy, points_[i], best));
         if (best == 0.0) {
           return 0.0;
         }
@@ -80,7 +81,8 @@ void ArcBox(const std::vector<FootprintPose>& poses, double reach, Vector2d* lo,
 
 // The least of `best` and the distances of the candidates `ids`, stopping
 // at the first contact (0): `skip(i, best)` tells a candidate that cannot
-// be nearer than the best so far, `distance(i)` measures one.
+// be nearer than the best so far, `distance(i, best)` measures one (or
+// returns a value not below `best` when it cannot beat it).
 template <typename Ids, typename Skip, typename Distance>
 double NearestUntilContact(const Ids& ids, double best, Skip skip,
                            Distance distance) {
@@ -88,7 +90,7 @@ double NearestUntilContact(const Ids& ids, double best, Skip skip,
     if (skip(i, best)) {
       continue;
     }
-    best = std::min(best, distance(i));
+    best = std::min(best, distance(i, best));
     if (best == 0.0) {
       break;
     }
@@ -134,8 +136,9 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
           return (points_[i] - at).squaredNorm() >
                  (circumscribed + so_far) * (circumscribed + so_far);
         },
-        [&](int i) {
-          return FootprintPointDistance(poses[k], hx, hy, points_[i]);
+        [&](int i, double so_far) {
+          return FootprintPointDistanceBelow(poses[k], hx, hy, points_[i],
+                                             so_far);
         });
     (*out)[k] = best;
     if (best == 0.0) {
@@ -161,7 +164,7 @@ double ShapeObstacleField::Clearance(const FootprintPose& pose, double hx,
       [&](size_t i, double) {
         return (bounds_[i].center - at).norm() - bounds_[i].radius > reach;
       },
-      [&](size_t i) {
+      [&](size_t i, double) {
         return FootprintShapeDistance(pose, hx, hy, shapes_[i]);
       });
 }
@@ -196,7 +199,7 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
                      circumscribed >=
                  so_far;
         },
-        [&](int i) {
+        [&](int i, double) {
           return FootprintShapeDistance(poses[k], hx, hy, shapes_[i]);
         });
     (*out)[k] = best;

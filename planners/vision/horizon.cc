@@ -1,6 +1,8 @@
 #include "planners/vision/horizon.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 namespace povbench {
@@ -31,10 +33,22 @@ void VisualHorizon(const cv::Mat& mask, std::vector<int>* psi) {
       now[u] = keep;
     }
     if (died != 0) {
-      for (int u = 0; u < w; ++u) {
-        if (alive[u] != next[u]) {
-          (*psi)[u] = v + 1;
-          --remaining;
+      // Most rows lose a few columns: compare eight at a time and look
+      // closer only where a word changed.
+      for (int u0 = 0; u0 < w; u0 += 8) {
+        const int u1 = std::min(u0 + 8, w);
+        uint64_t a = 0;
+        uint64_t b = 0;
+        std::memcpy(&a, alive.data() + u0, u1 - u0);
+        std::memcpy(&b, next.data() + u0, u1 - u0);
+        if (a == b) {
+          continue;
+        }
+        for (int u = u0; u < u1; ++u) {
+          if (alive[u] != next[u]) {
+            (*psi)[u] = v + 1;
+            --remaining;
+          }
         }
       }
     }

@@ -20,7 +20,7 @@ void RenderFrames(benchmark::State& state, const std::vector<std::string>& envs,
   CameraSpec spec = scenes[0].scenario.camera;
   spec.width = width;
   spec.height = height;
-  CameraRenderer renderer{CameraModel(spec)};
+  CameraRenderer renderer{spec};
   CameraFrame frame;
   size_t i = 0;
   for (auto _ : state) {
@@ -33,7 +33,24 @@ void RenderFrames(benchmark::State& state, const std::vector<std::string>& envs,
   state.SetItemsProcessed(state.iterations());
 }
 
+// BM_NavigabilityMask/640x480: the mask of an env5 frame's labels, which
+// every mask planner's observation costs on top of the frame.
+void MaskFrames(benchmark::State& state) {
+  BenchScene scene = LoadBenchScene("env5");
+  CameraRenderer renderer{scene.scenario.camera};
+  CameraFrame frame;
+  renderer.Render(*scene.worlds[0], *scene.terrain, &frame, {.depth = false});
+  cv::Mat mask;
+  for (auto _ : state) {
+    NavigabilityMask(frame.labels, scene.scenario.navigable, &mask);
+    benchmark::DoNotOptimize(mask.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 const bool kRegistered = [] {
+  benchmark::RegisterBenchmark("BM_NavigabilityMask/640x480", MaskFrames)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_CameraRender/640x480", RenderFrames,
                                std::vector<std::string>{"env3", "env5"},
                                FrameParts{}, 640, 480)

@@ -11,7 +11,7 @@ RecordedFrames RecordFrames(const std::vector<std::string>& envs, int per_env) {
     BenchScene scene = LoadBenchScene(env, per_env);
     out.camera = CameraModel(scene.scenario.camera);
     out.robot = scene.scenario.robot;
-    CameraRenderer renderer(out.camera);
+    CameraRenderer renderer(scene.scenario.camera);
     for (size_t i = 0; i < scene.worlds.size(); ++i) {
       CameraFrame frame;
       renderer.Render(*scene.worlds[i], *scene.terrain, &frame);

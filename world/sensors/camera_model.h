@@ -21,6 +21,8 @@ struct CameraSpec {
   double mount_height = 0.5;
   double mount_forward = 0.2;
   double depth_range = 6.0;
+
+  bool operator==(const CameraSpec&) const = default;
 };
 
 // A calibrated pinhole fixed on the robot: intrinsics, mounting and the

@@ -10,25 +10,77 @@ namespace povbench {
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-CameraRenderer::CameraRenderer(const CameraModel& camera, int fan_rays_in)
-    : camera_(camera) {
+namespace {
+
+using BinPixel = CameraTables::BinPixel;
+constexpr int kBandRows = CameraTables::kBandRows;
+
+// A counting sort of the pixels by (band, ray), then each short run by
+// slope.
+void SortPixelsIntoBands(const std::vector<uint16_t>& pixel_ray,
+                         const std::vector<float>& slope, int fan_rays,
+                         CameraTables* t) {
+  const int w = t->camera.width();
+  const int h = t->camera.height();
+  const int bands = (h + kBandRows - 1) / kBandRows;
+  auto run_of = [&](int v, size_t i) {
+    return static_cast<size_t>((h - 1 - v) / kBandRows) * fan_rays +
+           pixel_ray[i];
+  };
+  std::vector<uint32_t>& run_begin = t->run_begin;
+  run_begin.assign(static_cast<size_t>(bands) * fan_rays + 1, 0);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      ++run_begin[run_of(v, static_cast<size_t>(v) * w + u) + 1];
+    }
+  }
+  for (size_t r = 1; r < run_begin.size(); ++r) {
+    run_begin[r] += run_begin[r - 1];
+  }
+  std::vector<BinPixel>& pixels = t->band_pixels;
+  pixels.resize(static_cast<size_t>(w) * h);
+  std::vector<uint32_t> next(run_begin.begin(), run_begin.end() - 1);
+  for (int v = h - 1; v >= 0; --v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      pixels[next[run_of(v, i)]++] = {
+          static_cast<uint32_t>(i), slope[i],
+          1.0f / std::hypot(t->row_forward[v], t->column_offset[u])};
+    }
+  }
+  for (size_t r = 0; r + 1 < run_begin.size(); ++r) {
+    std::sort(pixels.begin() + run_begin[r], pixels.begin() + run_begin[r + 1],
+              [](const BinPixel& a, const BinPixel& b) {
+                return a.slope < b.slope ||
+                       (a.slope == b.slope && a.index < b.index);
+              });
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const CameraTables> MakeCameraTables(const CameraSpec& spec,
+                                                     int fan_rays_in) {
+  auto t = std::make_shared<CameraTables>(
+      CameraTables{.spec = spec, .camera = CameraModel(spec)});
+  const CameraModel& camera = t->camera;
   const int fan_rays =
       fan_rays_in > 0 ? fan_rays_in : std::max(camera.width(), 2);
-  const int w = camera_.width();
-  const int h = camera_.height();
+  const int w = camera.width();
+  const int h = camera.height();
   // RayInBody(u, v) = (c - t sin p, -a, -t cos p - sin p) with a = (u -
   // cx) / fx and t = (v - cy) / fy: a per-column and two per-row terms.
-  row_forward_.resize(h);
-  row_down_.resize(h);
-  column_offset_.resize(w);
+  t->row_forward.resize(h);
+  t->row_down.resize(h);
+  t->column_offset.resize(w);
   for (int v = 0; v < h; ++v) {
-    const Vector3d ray = camera_.RayInBody(camera_.cx(), v + 0.5);
-    row_forward_[v] = static_cast<float>(ray.x());
-    row_down_[v] = static_cast<float>(ray.z());
+    const Vector3d ray = camera.RayInBody(camera.cx(), v + 0.5);
+    t->row_forward[v] = static_cast<float>(ray.x());
+    t->row_down[v] = static_cast<float>(ray.z());
   }
   for (int u = 0; u < w; ++u) {
-    column_offset_[u] =
-        static_cast<float>(-camera_.RayInBody(u + 0.5, camera_.cy()).y());
+    t->column_offset[u] =
+        static_cast<float>(-camera.RayInBody(u + 0.5, camera.cy()).y());
   }
   const size_t n = static_cast<size_t>(w) * h;
   std::vector<double> azimuth(n);
@@ -38,7 +90,7 @@ CameraRenderer::CameraRenderer(const CameraModel& camera, int fan_rays_in)
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const size_t i = static_cast<size_t>(v) * w + u;
-      const Vector3d ray = camera_.RayInBody(u + 0.5, v + 0.5);
+      const Vector3d ray = camera.RayInBody(u + 0.5, v + 0.5);
       azimuth[i] = std::atan2(ray.y(), ray.x());
       slope[i] = static_cast<float>(ray.z() / std::hypot(ray.x(), ray.y()));
       lo = std::min(lo, azimuth[i]);
@@ -47,72 +99,38 @@ CameraRenderer::CameraRenderer(const CameraModel& camera, int fan_rays_in)
   }
   const double azimuth_min = lo;
   const double azimuth_step = (hi - lo) / (fan_rays - 1);
-  std::vector<double> ray_azimuth(fan_rays);
+  t->ray_azimuth.resize(fan_rays);
   for (int k = 0; k < fan_rays; ++k) {
-    ray_azimuth[k] = azimuth_min + k * azimuth_step;
+    t->ray_azimuth[k] = azimuth_min + k * azimuth_step;
   }
-  std::vector<float> ray_max_slope(fan_rays,
-                                   -std::numeric_limits<float>::infinity());
+  t->ray_max_slope.assign(fan_rays, -std::numeric_limits<float>::infinity());
   std::vector<uint16_t> pixel_ray(n);
   for (size_t i = 0; i < n; ++i) {
     const int k = std::clamp(static_cast<int>(std::lround(
                                  (azimuth[i] - azimuth_min) / azimuth_step)),
                              0, fan_rays - 1);
     pixel_ray[i] = static_cast<uint16_t>(k);
-    ray_max_slope[k] = std::max(ray_max_slope[k], slope[i]);
+    t->ray_max_slope[k] = std::max(t->ray_max_slope[k], slope[i]);
   }
-  SortPixelsIntoBands(pixel_ray, slope, fan_rays);
-  fan_ = ObstacleFan(std::move(ray_azimuth), std::move(ray_max_slope),
-                     camera_.mount_forward(), camera_.mount_height());
-  walks_.resize(fan_rays);
+  SortPixelsIntoBands(pixel_ray, slope, fan_rays, t.get());
+  return t;
 }
 
-void CameraRenderer::SortPixelsIntoBands(const std::vector<uint16_t>& pixel_ray,
-                                         const std::vector<float>& slope,
-                                         int fan_rays) {
-  const int w = camera_.width();
-  const int h = camera_.height();
-  const int bands = (h + kBandRows - 1) / kBandRows;
-  auto run_of = [&](int v, size_t i) {
-    return static_cast<size_t>((h - 1 - v) / kBandRows) * fan_rays +
-           pixel_ray[i];
-  };
-  // A counting sort by (band, ray), then each short run by slope.
-  run_begin_.assign(static_cast<size_t>(bands) * fan_rays + 1, 0);
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      ++run_begin_[run_of(v, static_cast<size_t>(v) * w + u) + 1];
-    }
-  }
-  for (size_t r = 1; r < run_begin_.size(); ++r) {
-    run_begin_[r] += run_begin_[r - 1];
-  }
-  band_pixels_.resize(static_cast<size_t>(w) * h);
-  std::vector<uint32_t> next(run_begin_.begin(), run_begin_.end() - 1);
-  for (int v = h - 1; v >= 0; --v) {
-    for (int u = 0; u < w; ++u) {
-      const size_t i = static_cast<size_t>(v) * w + u;
-      band_pixels_[next[run_of(v, i)]++] = {
-          static_cast<uint32_t>(i), slope[i],
-          1.0f / std::hypot(row_forward_[v], column_offset_[u])};
-    }
-  }
-  for (size_t r = 0; r + 1 < run_begin_.size(); ++r) {
-    std::sort(band_pixels_.begin() + run_begin_[r],
-              band_pixels_.begin() + run_begin_[r + 1],
-              [](const BinPixel& a, const BinPixel& b) {
-                return a.slope < b.slope ||
-                       (a.slope == b.slope && a.index < b.index);
-              });
-  }
-}
+CameraRenderer::CameraRenderer(const CameraSpec& spec, int fan_rays)
+    : CameraRenderer(MakeCameraTables(spec, fan_rays)) {}
+
+CameraRenderer::CameraRenderer(std::shared_ptr<const CameraTables> tables)
+    : tables_(std::move(tables)),
+      fan_(tables_->ray_azimuth, tables_->ray_max_slope,
+           tables_->camera.mount_forward(), tables_->camera.mount_height()),
+      walks_(tables_->ray_azimuth.size()) {}
 
 void CameraRenderer::Render(const World& world, const TerrainMap& terrain,
                             CameraFrame* frame, FrameParts parts) {
-  const int h = camera_.height();
-  frame->labels.create(h, camera_.width(), CV_8U);
+  const int h = camera().height();
+  frame->labels.create(h, camera().width(), CV_8U);
   if (parts.depth) {
-    frame->depth.create(h, camera_.width(), CV_32F);
+    frame->depth.create(h, camera().width(), CV_32F);
   }
   fan_.Cast(world);
   const std::vector<FanInterval>& intervals = fan_.intervals();
@@ -146,17 +164,17 @@ void CameraRenderer::FillBackground(const World& world,
                                     int end_row, CameraFrame* frame,
                                     bool depth) const {
   const Pose2 pose = world.robot_pose();
-  const float cam_h = static_cast<float>(camera_.mount_height());
-  const float cam_x = static_cast<float>(camera_.mount_forward());
-  const float depth_range = static_cast<float>(camera_.depth_range());
+  const float cam_h = static_cast<float>(camera().mount_height());
+  const float cam_x = static_cast<float>(camera().mount_forward());
+  const float depth_range = static_cast<float>(camera().depth_range());
   const uint8_t ground = terrain.ground_class();
   const double c = std::cos(pose.yaw);
   const double s = std::sin(pose.yaw);
-  const int w = camera_.width();
+  const int w = camera().width();
   for (int v = first_row; v < end_row; ++v) {
     uint8_t* labels = frame->labels.ptr<uint8_t>(v);
-    const float forward = row_forward_[v];
-    const float down = row_down_[v];
+    const float forward = tables_->row_forward[v];
+    const float down = tables_->row_down[v];
     // Rays of this row meet the ground (down < 0) after ground_t units of
     // optical depth, at (cam_x + ground_t forward, -ground_t offset) in B.
     const bool sees_ground = down < 0.0f;
@@ -164,7 +182,7 @@ void CameraRenderer::FillBackground(const World& world,
     if (sees_ground && terrain.has_regions()) {
       for (int u = 0; u < w; ++u) {
         const double gx = cam_x + ground_t * forward;
-        const double gy = -ground_t * column_offset_[u];
+        const double gy = -ground_t * tables_->column_offset[u];
         labels[u] = terrain.ClassAt(
             {pose.x + c * gx - s * gy, pose.y + s * gx + c * gy});
       }
@@ -180,16 +198,17 @@ void CameraRenderer::FillBackground(const World& world,
 
 template <bool kDepth>
 void CameraRenderer::WalkBand(int band, CameraFrame* frame) {
-  const float cam_h = static_cast<float>(camera_.mount_height());
-  const float depth_range = static_cast<float>(camera_.depth_range());
+  const float cam_h = static_cast<float>(camera().mount_height());
+  const float depth_range = static_cast<float>(camera().depth_range());
   uint8_t* labels = frame->labels.ptr<uint8_t>();
   float* depth = kDepth ? frame->depth.ptr<float>() : nullptr;
   const FanInterval* intervals = fan_.intervals().data();
   const int rays = fan_.rays();
-  const uint32_t* runs = run_begin_.data() + static_cast<size_t>(band) * rays;
+  const uint32_t* runs =
+      tables_->run_begin.data() + static_cast<size_t>(band) * rays;
   for (int k = 0; k < rays; ++k) {
-    const BinPixel* pixel = band_pixels_.data() + runs[k];
-    const BinPixel* const run_end = band_pixels_.data() + runs[k + 1];
+    const BinPixel* pixel = tables_->band_pixels.data() + runs[k];
+    const BinPixel* const run_end = tables_->band_pixels.data() + runs[k + 1];
     BinWalk& walk = walks_[k];
     if (pixel == run_end || pixel->slope > walk.highest ||
         run_end[-1].slope < walk.lowest) {
@@ -232,11 +251,37 @@ void CameraRenderer::WalkBand(int band, CameraFrame* frame) {
 
 void NavigabilityMask(const cv::Mat& labels, const NavigableTable& table,
                       cv::Mat* mask) {
-  cv::Mat lut(1, 256, CV_8U);
+  // cv::LUT on bytes is a scalar loop in Debian's OpenCV (a tenth of a
+  // paper run's time); a scene has a few navigable classes, and one
+  // vectorised compare per class costs a fraction of it. The few classes
+  // that differ from the majority are compared, then the mask inverted if
+  // they were the non-navigable ones.
+  std::vector<uint8_t> navigable;
+  std::vector<uint8_t> blocked;
   for (int i = 0; i < 256; ++i) {
-    lut.at<uint8_t>(i) = table[i] ? 255 : 0;
+    (table[i] ? navigable : blocked).push_back(static_cast<uint8_t>(i));
   }
-  cv::LUT(labels, lut, *mask);
+  const bool invert = blocked.size() < navigable.size();
+  const std::vector<uint8_t>& ids = invert ? blocked : navigable;
+  constexpr size_t kMaxCompares = 4;
+  if (ids.size() > kMaxCompares) {
+    cv::Mat lut(1, 256, CV_8U);
+    for (int i = 0; i < 256; ++i) {
+      lut.at<uint8_t>(i) = table[i] ? 255 : 0;
+    }
+    cv::LUT(labels, lut, *mask);
+    return;
+  }
+  mask->create(labels.size(), CV_8U);
+  mask->setTo(0);
+  cv::Mat hits;
+  for (uint8_t id : ids) {
+    cv::compare(labels, id, hits, cv::CMP_EQ);
+    cv::bitwise_or(*mask, hits, *mask);
+  }
+  if (invert) {
+    cv::bitwise_not(*mask, *mask);
+  }
 }
 
 cv::Mat NavigabilityMask(const cv::Mat& labels, const NavigableTable& table) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -27,37 +28,12 @@ struct FrameParts {
   bool depth = true;
 };
 
-// The ray-cast pinhole camera. Obstacles are vertical prisms of their
-// height; a pixel sees the first prism its 3-D ray enters (its side, or its
-// top when the ray comes down onto it), else the ground and the terrain
-// class where the ray meets it, else sky.
-//
-// How: the camera is fixed on the robot, so each pixel's azimuth, its
-// slope (height change per horizontal metre) and its ground distance are
-// constants, computed once. Each frame casts a fan of 2-D rays
-// (ObstacleFan), one per azimuth bin, collecting every obstacle interval
-// along it. The image is then made in bands of a few rows, bottom up, so
-// that what a band writes stays in the cache: the band starts as its
-// background (the ground, or the terrain class where the ray meets it,
-// below the horizon; the sky above); then each bin's pixels in the band,
-// in rising slope, walk the bin's intervals. A ray of a higher slope
-// passes over everything a lower one of its bin passed over, so each bin
-// keeps one pointer into its intervals that, while slopes rise, only moves
-// forward: about one step a pixel instead of one per interval in front.
-class CameraRenderer {
- public:
-  // `fan_rays` 0 means one ray per image column.
-  explicit CameraRenderer(const CameraModel& camera, int fan_rays = 0);
-
-  // Renders the view from the robot's current pose. Not thread-safe: each
-  // thread uses its own renderer. Without `parts.depth`, frame->depth is
-  // left as it was.
-  void Render(const World& world, const TerrainMap& terrain, CameraFrame* frame,
-              FrameParts parts = {});
-
-  const CameraModel& camera() const { return camera_; }
-
- private:
+// What a renderer precomputes from its camera alone: each pixel's ray
+// constants, sorted for the band walk (below), and the fan's azimuth bins.
+// Immutable once built, so every renderer of one camera shares one
+// (episodes, threads, VectorEnv environments): at 640 x 480 it is about
+// 5 MB and takes tens of milliseconds to build.
+struct CameraTables {
   static constexpr int kBandRows = 8;
 
   // A pixel of a bin: where it is in the image (row-major), its slope and
@@ -68,6 +44,65 @@ class CameraRenderer {
     float slope;
     float inverse_horizontal;
   };
+
+  CameraSpec spec;
+  CameraModel camera;
+  // Per row and per column: the ray direction in B is (row_forward[v],
+  // -column_offset[u], row_down[v]) (optical component 1), from which
+  // slope, depth and ground point follow.
+  std::vector<float> row_forward;
+  std::vector<float> row_down;
+  std::vector<float> column_offset;
+  // Every pixel once, by band (bottom up), then fan ray, then slope: the
+  // pixels of band b and ray k are run_begin[b * rays + k] ..
+  // run_begin[b * rays + k + 1].
+  std::vector<BinPixel> band_pixels;
+  std::vector<uint32_t> run_begin;
+  // The fan's rays: their azimuths and the steepest pixel ray of each bin.
+  std::vector<double> ray_azimuth;
+  std::vector<float> ray_max_slope;
+};
+
+// `fan_rays` 0 means one ray per image column.
+std::shared_ptr<const CameraTables> MakeCameraTables(const CameraSpec& spec,
+                                                     int fan_rays = 0);
+
+// The ray-cast pinhole camera. Obstacles are vertical prisms of their
+// height; a pixel sees the first prism its 3-D ray enters (its side, or its
+// top when the ray comes down onto it), else the ground and the terrain
+// class where the ray meets it, else sky.
+//
+// How: the camera is fixed on the robot, so each pixel's azimuth, its
+// slope (height change per horizontal metre) and its ground distance are
+// constants, computed once (CameraTables). Each frame casts a fan of 2-D
+// rays (ObstacleFan), one per azimuth bin, collecting every obstacle
+// interval along it. The image is then made in bands of a few rows, bottom
+// up, so that what a band writes stays in the cache: the band starts as its
+// background (the ground, or the terrain class where the ray meets it,
+// below the horizon; the sky above); then each bin's pixels in the band,
+// in rising slope, walk the bin's intervals. A ray of a higher slope
+// passes over everything a lower one of its bin passed over, so each bin
+// keeps one pointer into its intervals that, while slopes rise, only moves
+// forward: about one step a pixel instead of one per interval in front.
+class CameraRenderer {
+ public:
+  // Builds its own tables; `fan_rays` 0 means one ray per image column.
+  explicit CameraRenderer(const CameraSpec& spec, int fan_rays = 0);
+  // Shares tables built once for the camera.
+  explicit CameraRenderer(std::shared_ptr<const CameraTables> tables);
+
+  // Renders the view from the robot's current pose. Not thread-safe: each
+  // thread uses its own renderer. Without `parts.depth`, frame->depth is
+  // left as it was.
+  void Render(const World& world, const TerrainMap& terrain, CameraFrame* frame,
+              FrameParts parts = {});
+
+  const CameraModel& camera() const { return tables_->camera; }
+
+ private:
+  using BinPixel = CameraTables::BinPixel;
+  static constexpr int kBandRows = CameraTables::kBandRows;
+
   // Where a bin's walk of its intervals stands: the pointer and the slope
   // of the last pixel that moved it (a lower slope starts again).
   struct BinWalk {
@@ -77,26 +112,13 @@ class CameraRenderer {
     float highest;  // The highest slope any interval of the bin stops.
   };
 
-  void SortPixelsIntoBands(const std::vector<uint16_t>& pixel_ray,
-                           const std::vector<float>& slope, int fan_rays);
   void FillBackground(const World& world, const TerrainMap& terrain,
                       int first_row, int end_row, CameraFrame* frame,
                       bool depth) const;
   template <bool kDepth>
   void WalkBand(int band, CameraFrame* frame);
 
-  CameraModel camera_;
-  // Per row and per column: the ray direction in B is (row_forward_[v],
-  // -column_offset_[u], row_down_[v]) (optical component 1), from which
-  // slope, depth and ground point follow.
-  std::vector<float> row_forward_;
-  std::vector<float> row_down_;
-  std::vector<float> column_offset_;
-  // Every pixel once, by band (bottom up), then fan ray, then slope: the
-  // pixels of band b and ray k are run_begin_[b * rays + k] ..
-  // run_begin_[b * rays + k + 1].
-  std::vector<BinPixel> band_pixels_;
-  std::vector<uint32_t> run_begin_;
+  std::shared_ptr<const CameraTables> tables_;
   ObstacleFan fan_;
   std::vector<BinWalk> walks_;  // Per fan ray, per frame.
 };

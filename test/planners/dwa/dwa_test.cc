@@ -209,7 +209,7 @@ WallView RenderWall(double distance) {
   WallView view{testing::ScenarioFromJson(j.dump()), {}, {}};
   const TerrainMap terrain(view.scenario);
   const World world(view.scenario, {5.0, 20.0, 0.0});
-  CameraRenderer renderer{CameraModel(view.scenario.camera)};
+  CameraRenderer renderer{view.scenario.camera};
   renderer.Render(world, terrain, &view.frame);
   view.mask = NavigabilityMask(view.frame.labels, view.scenario.navigable);
   return view;

@@ -78,7 +78,7 @@ std::string RecordDecisions() {
                                            "/scenarios/" + env + ".json");
     const TerrainMap terrain(scenario);
     const CameraModel camera(scenario.camera);
-    CameraRenderer renderer(camera);
+    CameraRenderer renderer(scenario.camera);
     double yaw = 0.3;
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) {

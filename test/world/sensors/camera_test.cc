@@ -3,6 +3,7 @@
 // pitch p down) and the intrinsics, not from CameraModel.
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -56,7 +57,7 @@ View Render(Scenario scenario) {
   View view{std::move(scenario), {}};
   const TerrainMap terrain(view.scenario);
   const World world(view.scenario, {5.0, 20.0, 0.0});
-  CameraRenderer renderer{CameraModel(view.scenario.camera)};
+  CameraRenderer renderer{view.scenario.camera};
   renderer.Render(world, terrain, &view.frame);
   return view;
 }
@@ -279,6 +280,41 @@ TEST(Camera, ImpossibleGeometryIsRefused) {
   spec = CameraSpec{};
   spec.hfov_deg = 200.0;
   EXPECT_THROW(CameraModel{spec}, std::invalid_argument);
+}
+
+// The mask is the navigable table read at every pixel, whichever way it
+// is computed (a few compares, their inverse, or a lookup table).
+TEST(NavigabilityMask, IsTheTableAtEveryPixel) {
+  cv::Mat labels(37, 53, CV_8U);
+  cv::RNG rng(7);
+  rng.fill(labels, cv::RNG::UNIFORM, 0, 256);
+  labels(cv::Rect(0, 0, 20, 10)).setTo(3);  // Runs as well as noise.
+  auto table_of = [](std::vector<int> navigable, bool rest) {
+    NavigableTable t;
+    t.fill(rest);
+    for (int id : navigable)
+      t[id] = !rest;
+    return t;
+  };
+  const std::vector<NavigableTable> tables = {
+      table_of({}, false),                   // Nothing navigable.
+      table_of({}, true),                    // Everything.
+      table_of({3}, false),                  // One class.
+      table_of({1, 3, 200, 255}, false),     // Four: compares.
+      table_of({0, 3, 9}, true),             // All but three: inverted.
+      table_of({1, 2, 3, 4, 5, 6}, false)};  // Six: the lookup table.
+  for (size_t t = 0; t < tables.size(); ++t) {
+    const cv::Mat mask = NavigabilityMask(labels, tables[t]);
+    ASSERT_EQ(mask.type(), CV_8U);
+    ASSERT_EQ(mask.size(), labels.size());
+    for (int r = 0; r < labels.rows; ++r) {
+      for (int c = 0; c < labels.cols; ++c) {
+        const bool navigable = tables[t][labels.at<uint8_t>(r, c)];
+        ASSERT_EQ(mask.at<uint8_t>(r, c), navigable ? 255 : 0)
+            << "table " << t << " at (" << r << ", " << c << ")";
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ void ExpectSameFrames(const Case& c) {
   const TerrainMap terrain(scenario);
   const CameraModel camera(scenario.camera);
   ReferenceCameraRenderer reference(camera, c.fan_rays);
-  CameraRenderer renderer(camera, c.fan_rays);
+  CameraRenderer renderer(scenario.camera, c.fan_rays);
   int frames_with_obstacles = 0;
   for (const Pose2& pose : LatticePoses(scenario, 4)) {
     World world(scenario, pose);
