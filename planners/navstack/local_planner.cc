@@ -4,27 +4,29 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <numbers>
 
 #include <Eigen/Geometry>
-
-#include "planners/dwa/dwa_core.h"
-#include "planners/motion/arc.h"
+#include <opencv2/imgproc.hpp>
 
 namespace povbench::navstack {
 
 using Eigen::Vector2d;
 using Eigen::Vector2i;
-using motion::FootprintPose;
 
 void GridDistances(const Costmap& map, const std::vector<Vector2i>& seeds,
-                   std::vector<int>* distance) {
+                   std::vector<int>* distance, const cv::Mat& robot) {
   const int cols = map.cols();
   const int rows = map.rows();
   distance->assign(static_cast<size_t>(cols) * rows, -1);
   std::deque<int> queue;
+  // MapGrid crosses the cells under the robot whatever their cost.
+  auto open = [&](int x, int y) {
+    return map.cost(x, y) < kInscribedCost ||
+           (!robot.empty() && robot.at<uint8_t>(y, x) != 0);
+  };
   for (const Vector2i& c : seeds) {
-    if (c.x() < 0 || c.y() < 0 || c.x() >= cols || c.y() >= rows ||
-        map.cost(c.x(), c.y()) >= kInscribedCost) {
+    if (c.x() < 0 || c.y() < 0 || c.x() >= cols || c.y() >= rows) {
       continue;
     }
     const int i = c.y() * cols + c.x();
@@ -47,12 +49,28 @@ void GridDistances(const Costmap& map, const std::vector<Vector2i>& seeds,
         continue;
       }
       const int j = ny * cols + nx;
-      if ((*distance)[j] < 0 && map.cost(nx, ny) < kInscribedCost) {
+      if ((*distance)[j] < 0 && open(nx, ny)) {
         (*distance)[j] = (*distance)[i] + 1;
         queue.push_back(j);
       }
     }
   }
+}
+
+cv::Mat RobotCells(const Costmap& map, const Pose2& pose,
+                   const Vector2d& footprint) {
+  cv::Mat inside = cv::Mat::zeros(map.rows(), map.cols(), CV_8U);
+  const Vector2d half = 0.5 * footprint;
+  const Eigen::Rotation2Dd r(pose.yaw);
+  std::vector<cv::Point> corners;
+  for (const Vector2d& k :
+       {Vector2d(half.x(), half.y()), Vector2d(-half.x(), half.y()),
+        Vector2d(-half.x(), -half.y()), Vector2d(half.x(), -half.y())}) {
+    const Vector2i c = map.CellOf(pose.xy() + r * k);
+    corners.emplace_back(c.x(), c.y());
+  }
+  cv::fillConvexPoly(inside, corners, cv::Scalar(255));
+  return inside;
 }
 
 double FootprintCostAt(const Costmap& map, const Vector2d& c, double yaw,
@@ -94,59 +112,6 @@ double FootprintCostAt(const Costmap& map, const Vector2d& c, double yaw,
 
 namespace {
 
-// The local costmap and distance maps as the critics read them, in the
-// robot's body frame.
-class LocalCostmapView : public dwa::CostmapView {
- public:
-  LocalCostmapView(const Costmap& map, const Pose2& pose,
-                   const std::vector<int>& path, const std::vector<int>& goal,
-                   const Vector2d& footprint)
-      : map_(map),
-        pose_(pose),
-        path_(path),
-        goal_(goal),
-        footprint_(footprint) {}
-
-  double FootprintCost(const FootprintPose& p) const override {
-    return FootprintCostAt(map_, pose_.Apply(Vector2d(p.x, p.y)),
-                           pose_.yaw + p.yaw, footprint_);
-  }
-  double PathDistance(double x, double y) const override {
-    return Lookup(path_, x, y);
-  }
-  double GoalDistance(double x, double y) const override {
-    return Lookup(goal_, x, y);
-  }
-
- private:
-  double Lookup(const std::vector<int>& d, double x, double y) const {
-    const Vector2i c = map_.CellOf(pose_.Apply(Vector2d(x, y)));
-    if (c.x() < 0 || c.y() < 0 || c.x() >= map_.cols() ||
-        c.y() >= map_.rows()) {
-      return std::numeric_limits<double>::infinity();
-    }
-    const int v = d[static_cast<size_t>(c.y()) * map_.cols() + c.x()];
-    return v < 0 ? std::numeric_limits<double>::infinity() : v;
-  }
-
-  const Costmap& map_;
-  Pose2 pose_;
-  const std::vector<int>& path_;
-  const std::vector<int>& goal_;
-  Vector2d footprint_;
-};
-
-std::vector<double> Samples(double lo, double hi, int n) {
-  if (n <= 1 || hi - lo < 1e-12) {
-    return {lo};
-  }
-  std::vector<double> out(n);
-  for (int i = 0; i < n; ++i) {
-    out[i] = lo + (hi - lo) * i / (n - 1);
-  }
-  return out;
-}
-
 // The plan's cells from the point nearest the robot on, while they stay in
 // the local costmap.
 std::vector<Vector2i> LocalPlanCells(const Costmap& map, const Pose2& pose,
@@ -170,42 +135,46 @@ std::vector<Vector2i> LocalPlanCells(const Costmap& map, const Pose2& pose,
   return cells;
 }
 
+// base_local_planner's computeNewVelocity: from `now` toward `target` by
+// at most acc dt.
+double Toward(double target, double now, double acc, double dt) {
+  return target > now ? std::min(target, now + acc * dt)
+                      : std::max(target, now - acc * dt);
+}
+
+// What generateTrajectory makes of one sample: its cost, or why it has
+// none (base_local_planner's -1 and -2).
+constexpr double kHits = -1.0;        // Footprint on a lethal cell.
+constexpr double kImpossible = -2.0;  // A pose the distances miss.
+
 // base_local_planner's heading_lookahead, m.
 constexpr double kHeadingLookahead = 0.325;
-// base_local_planner's escape_reset_dist, m.
-constexpr double kEscapeResetDistance = 0.10;
 
 }  // namespace
 
-void LocalPlanner::UpdateOscillationFlags(const Pose2& pose,
-                                          const LocalDecision& d) {
-  if (!d.valid) {
-    return;
-  }
-  if (d.action.v > 0.0) {
-    // Moving on: forget the flags once escape_reset_dist away from where
-    // the robot last turned in place.
-    if ((pose.xy() - turned_at_).norm() > kEscapeResetDistance) {
-      turning_negative_ = turning_positive_ = false;
-      stuck_negative_ = stuck_positive_ = false;
-    }
-    return;
-  }
-  turned_at_ = pose.xy();
-  if (d.action.omega < 0.0) {
-    stuck_positive_ = stuck_positive_ || turning_positive_;
-    turning_negative_ = true;
-  } else if (d.action.omega > 0.0) {
-    stuck_negative_ = stuck_negative_ || turning_negative_;
-    turning_positive_ = true;
-  }
-}
+LocalPlanner::LocalPlanner(const LocalPlannerSpec& spec) : spec_(spec) {}
 
-LocalPlanner::LocalPlanner(const LocalPlannerSpec& spec) : spec_(spec) {
-  critics_ = {
-      {"path_distance", spec.pdist_scale, dwa::FindCritic("path_distance")},
-      {"goal_distance", spec.gdist_scale, dwa::FindCritic("goal_distance")},
-      {"obstacle_cost", spec.occdist_scale, dwa::FindCritic("obstacle_cost")}};
+void LocalPlanner::UpdateFlags(const Pose2& pose, const LocalDecision& d) {
+  if (!(d.action.v > 0.0)) {
+    if (d.action.omega < 0.0) {
+      stuck_positive_ = stuck_positive_ || rotating_positive_;
+      rotating_negative_ = true;
+    } else if (d.action.omega > 0.0) {
+      stuck_negative_ = stuck_negative_ || rotating_negative_;
+      rotating_positive_ = true;
+    }
+    rotated_at_ = pose.xy();
+  }
+  if ((pose.xy() - rotated_at_).norm() > spec_.oscillation_reset_dist) {
+    rotating_negative_ = rotating_positive_ = false;
+    stuck_negative_ = stuck_positive_ = false;
+  }
+  const double turned = std::abs(
+      std::remainder(pose.yaw - escaped_at_.yaw, 2.0 * std::numbers::pi));
+  if ((pose.xy() - escaped_at_.xy()).norm() > spec_.escape_reset_dist ||
+      turned > spec_.escape_reset_theta) {
+    escaping_ = false;
+  }
 }
 
 LocalDecision LocalPlanner::Decide(const Costmap& local, const Pose2& pose,
@@ -221,102 +190,156 @@ LocalDecision LocalPlanner::Decide(const Costmap& local, const Pose2& pose,
   }
   const std::vector<Vector2i> path_cells =
       LocalPlanCells(local, pose, plan, &decision.local_goal);
-  GridDistances(local, path_cells, &path_distance_);
-  GridDistances(local, {local.CellOf(decision.local_goal)}, &goal_distance_);
-  const LocalCostmapView view(local, pose, path_distance_, goal_distance_,
-                              spec_.footprint);
-  dwa::CriticContext context;
-  context.goal = pose.Inverse(decision.local_goal);
-  context.v_max = spec_.max_vel_x;
-  context.costmap = &view;
+  const cv::Mat robot_cells = RobotCells(local, pose, spec_.footprint);
+  GridDistances(local, path_cells, &path_distance_, robot_cells);
+  GridDistances(local, {local.CellOf(decision.local_goal)}, &goal_distance_,
+                robot_cells);
+  auto distance_at = [&](const std::vector<int>& d, const Vector2d& p) {
+    const Vector2i c = local.CellOf(p);
+    const int value = d[static_cast<size_t>(c.y()) * local.cols() + c.x()];
+    return value < 0 ? std::numeric_limits<double>::infinity() : value;
+  };
 
-  RobotSpec limits = robot;
-  limits.v_max = std::min(spec_.max_vel_x, robot.v_max);
-  limits.omega_max = std::min(spec_.max_vel_theta, robot.omega_max);
-  limits.a_max = spec_.acc_lim_x;
-  limits.alpha_max = spec_.acc_lim_theta;
-  const dwa::Window w =
-      dwa::DynamicWindow(v, omega, limits, dt, spec_.min_vel_x);
-  const int steps =
-      std::max(1, static_cast<int>(std::lround(spec_.sim_time / spec_.sim_dt)));
-  std::vector<FootprintPose> poses(steps);
-  double best = -std::numeric_limits<double>::infinity();
-  // The score of (cv, cw): minus base_local_planner's cost, -inf invalid.
-  auto score = [&](double cv, double cw) {
-    for (int k = 0; k < steps; ++k) {
-      poses[k] = motion::ArcPose(cv, cw, (k + 1) * spec_.sim_dt);
-    }
-    const dwa::Trajectory t{cv, cw, &poses, 0.0};
-    double total = 0.0;
-    for (const dwa::Critic& c : critics_) {
-      const double value = c.score(t, context);
-      if (!std::isfinite(value)) {
-        total = -std::numeric_limits<double>::infinity();
+  // The window at the controller period, as createTrajectories with
+  // dwa: true bounds it.
+  const double max_v = std::min(spec_.max_vel_x, robot.v_max);
+  const double max_w = std::min(spec_.max_vel_theta, robot.omega_max);
+  const double v_hi =
+      std::max(std::min(max_v, v + spec_.acc_lim_x * dt), spec_.min_vel_x);
+  const double v_lo = std::max(spec_.min_vel_x, v - spec_.acc_lim_x * dt);
+  const double w_hi = std::min(max_w, omega + spec_.acc_lim_theta * dt);
+  const double w_lo = std::max(-max_w, omega - spec_.acc_lim_theta * dt);
+  const int nv = std::max(2, spec_.vx_samples);
+  const int nw = std::max(2, spec_.vtheta_samples);
+  const double dv = (v_hi - v_lo) / (nv - 1);
+  const double dw = (w_hi - w_lo) / (nw - 1);
+
+  std::vector<Vector2d> arc;
+  Pose2 end;  // The last pose of the last roll-out, odom frame.
+  // generateTrajectory: Euler steps from the robot's pose and velocity
+  // toward (cv, cw); the cost at the last pose, or kHits / kImpossible.
+  auto roll_out = [&](double cv, double cw) {
+    // base_local_planner's step count: note the angular quotient is not
+    // multiplied by sim_time, as in generateTrajectory.
+    const double by_granularity =
+        std::max(std::abs(cv) * spec_.sim_time / spec_.sim_granularity,
+                 std::abs(cw) / spec_.angular_sim_granularity);
+    const int steps = std::max(
+        1, spec_.sim_dt > 0.0
+               ? static_cast<int>(std::lround(spec_.sim_time / spec_.sim_dt))
+               : static_cast<int>(by_granularity + 0.5));
+    const double h = spec_.sim_time / steps;
+    Pose2 p = pose;
+    double vi = v;
+    double wi = omega;
+    double occ = 0.0, path = 0.0, goal = 0.0;
+    double cost = 0.0;
+    arc.assign(1, Vector2d::Zero());
+    for (int i = 0; i < steps; ++i) {
+      if (!local.Contains(p.xy())) {
+        cost = kHits;
         break;
       }
-      total += c.scale * value;
+      const double footprint =
+          FootprintCostAt(local, p.xy(), p.yaw, spec_.footprint);
+      if (footprint < 0.0) {
+        cost = kHits;
+        break;
+      }
+      occ = std::max({occ, footprint, double(local.CostAt(p.xy()))});
+      path = distance_at(path_distance_, p.xy());
+      goal = distance_at(goal_distance_, p.xy());
+      if (!std::isfinite(path) || !std::isfinite(goal)) {
+        cost = kImpossible;
+        break;
+      }
+      end = p;
+      vi = Toward(cv, vi, spec_.acc_lim_x, h);
+      wi = Toward(cw, wi, spec_.acc_lim_theta, h);
+      p = Pose2{p.x + vi * std::cos(p.yaw) * h, p.y + vi * std::sin(p.yaw) * h,
+                p.yaw + wi * h};
+      arc.push_back(pose.Inverse(p.xy()));
+    }
+    if (cost == 0.0) {
+      cost = spec_.pdist_scale * path + spec_.gdist_scale * goal +
+             spec_.occdist_scale * occ;
     }
     ++decision.candidates;
-    decision.valid_candidates += std::isfinite(total);
-    std::vector<Vector2d> arc{Vector2d::Zero()};
-    for (const FootprintPose& p : poses) {
-      arc.emplace_back(p.x, p.y);
-    }
-    arcs_.push_back(std::move(arc));
-    arc_scores_.push_back(total);
-    return total;
+    decision.valid_candidates += cost >= 0.0;
+    arcs_.push_back(arc);
+    arc_scores_.push_back(
+        cost >= 0.0 ? -cost : -std::numeric_limits<double>::infinity());
+    return cost;
   };
-  auto take = [&](double cv, double cw, double s, const char* mode) {
-    best = s;
+  double best = -1.0;  // base_local_planner's cost: negative is none yet.
+  auto take = [&](double cv, double cw, double cost, const char* mode) {
+    best = cost;
     decision.action = {cv, cw};
     decision.valid = true;
     decision.mode = mode;
-    decision.cost = -s;
+    decision.cost = cost;
   };
-  for (double cv : Samples(w.v_lo, w.v_hi, spec_.vx_samples)) {
-    for (double cw : Samples(w.omega_lo, w.omega_hi, spec_.vtheta_samples)) {
-      const double s = score(cv, cw);
-      if (std::isfinite(s) && s > best) {
-        take(cv, cw, s, "forward");
+  // Forward: for each speed the straight arc, then nw - 1 yaw rates from
+  // the window's least (its greatest is never sampled, as in
+  // createTrajectories); the strictly cheaper wins. Not while escaping.
+  for (int i = 0; i < nv && !escaping_; ++i) {
+    const double cv = v_lo + i * dv;
+    for (int j = -1; j < nw - 1; ++j) {
+      const double cw = j < 0 ? 0.0 : w_lo + j * dw;
+      const double cost = roll_out(cv, cw);
+      if (cost >= 0.0 && (cost < best || best < 0.0)) {
+        take(cv, cw, cost, "forward");
       }
     }
   }
-  // In place: yaw rates from -max to +max at v = 0, each at least
-  // min_in_place_vel_theta, taken when no worse than the best so far; among
-  // those, the one whose end pose looks (heading_lookahead ahead) at the
-  // cell nearest the goal, and not a direction marked stuck.
-  double heading_distance = std::numeric_limits<double>::infinity();
-  for (double cw :
-       Samples(-limits.omega_max, limits.omega_max, spec_.vtheta_samples)) {
-    if (std::abs(cw) < 1e-9) {
-      continue;
-    }
+  // In place: the window's yaw rates, each at least min_in_place_vel_theta,
+  // taken when no costlier than the best and not within one sample step
+  // of zero; of those, the one whose end pose looks (heading_lookahead
+  // ahead) at the cell nearest the goal, unless its direction is stuck.
+  double heading_distance = std::numeric_limits<double>::max();
+  const double unreachable = static_cast<double>(local.cols()) * local.rows();
+  for (int i = 0; i < nw; ++i) {
+    const double cw = w_lo + i * dw;
     const double turn = cw > 0.0 ? std::max(cw, spec_.min_in_place_vel_theta)
                                  : std::min(cw, -spec_.min_in_place_vel_theta);
-    const double s = score(0.0, turn);
-    if (!std::isfinite(s) || s < best) {
+    const double cost = roll_out(0.0, turn);
+    if (cost < 0.0 || (best >= 0.0 && cost > best) || !(cw > dw || cw < -dw)) {
       continue;
     }
-    const double end_yaw = turn * spec_.sim_time;
+    const Vector2d look =
+        end.xy() +
+        kHeadingLookahead * Vector2d(std::cos(end.yaw), std::sin(end.yaw));
+    if (!local.Contains(look)) {
+      continue;
+    }
     const double ahead =
-        view.GoalDistance(kHeadingLookahead * std::cos(end_yaw),
-                          kHeadingLookahead * std::sin(end_yaw));
-    const bool allowed = turn < 0.0 ? !stuck_negative_ : !stuck_positive_;
-    if (allowed && ahead < heading_distance) {
+        std::min(distance_at(goal_distance_, look), unreachable);
+    if (ahead < heading_distance &&
+        (cw < 0.0 ? !stuck_negative_ : !stuck_positive_)) {
       heading_distance = ahead;
-      take(0.0, turn, s, "rotate");
+      take(0.0, turn, cost, "rotate");
     }
   }
-  UpdateOscillationFlags(pose, decision);
-  if (!decision.valid && spec_.escape_vel < 0.0) {
-    const double s = score(std::max(spec_.escape_vel, -robot.v_max), 0.0);
-    if (std::isfinite(s)) {
-      take(std::max(spec_.escape_vel, -robot.v_max), 0.0, s, "escape");
+  if (decision.valid) {
+    UpdateFlags(pose, decision);
+    return decision;
+  }
+  // Nothing valid: back up at escape_vel, even into an obstacle (only an
+  // impossible trajectory stops the robot), and sample no forward motion
+  // until the robot has moved escape_reset_dist or turned
+  // escape_reset_theta.
+  const double back = std::max(spec_.escape_vel, -robot.v_max);
+  const double cost = back < 0.0 ? roll_out(back, 0.0) : kImpossible;
+  if (cost > kImpossible) {
+    if (!escaping_) {
+      escaping_ = true;
+      escaped_at_ = pose;
     }
+    take(back, 0.0, std::max(cost, 1.0), "escape");
+    UpdateFlags(pose, decision);
+    return decision;
   }
-  if (!decision.valid) {
-    decision.mode = "none";
-  }
+  decision.mode = "none";
   return decision;
 }
 

@@ -57,8 +57,14 @@ const ConfigTable<NavStackConfig>& NavStackConfig::Table() {
                   100.0, "rad/s^2 of the dynamic window")
           .Number("sim_time", &LocalPlannerSpec::sim_time, 0.1, 10.0,
                   "s, how far ahead each sample is rolled out")
-          .Number("sim_dt", &LocalPlannerSpec::sim_dt, 0.01, 1.0,
-                  "s between the rolled-out poses")
+          .Number("sim_granularity", &LocalPlannerSpec::sim_granularity, 0.001,
+                  1.0, "m between the rolled-out poses")
+          .Number("angular_sim_granularity",
+                  &LocalPlannerSpec::angular_sim_granularity, 0.001, 1.0,
+                  "rad between the rolled-out poses")
+          .Number("sim_dt", &LocalPlannerSpec::sim_dt, 0.0, 1.0,
+                  "s between the rolled-out poses instead of the "
+                  "granularities (0: the granularities)")
           .Integer("vx_samples", &LocalPlannerSpec::vx_samples, 1, 100,
                    "forward speed samples")
           .Integer("vtheta_samples", &LocalPlannerSpec::vtheta_samples, 1, 200,
@@ -70,7 +76,14 @@ const ConfigTable<NavStackConfig>& NavStackConfig::Table() {
           .Number("occdist_scale", &LocalPlannerSpec::occdist_scale, 0.0, 100.0,
                   "weight of the largest footprint cost (0-252)")
           .Number("escape_vel", &LocalPlannerSpec::escape_vel, -1.0, 0.0,
-                  "m/s backwards when no sample is valid (0: never)");
+                  "m/s backwards when no sample is valid (0: never)")
+          .Number("oscillation_reset_dist",
+                  &LocalPlannerSpec::oscillation_reset_dist, 0.0, 10.0,
+                  "m of travel that clears the in-place rotation flags")
+          .Number("escape_reset_dist", &LocalPlannerSpec::escape_reset_dist,
+                  0.0, 10.0, "m of travel that ends an escape")
+          .Number("escape_reset_theta", &LocalPlannerSpec::escape_reset_theta,
+                  0.0, 10.0, "rad of turn that ends an escape");
   static const ConfigTable<C> table =
       ConfigTable<C>()
           .Include(&C::costmap, costmap)

@@ -124,6 +124,68 @@ TEST(LocalPlanner, DistanceMapsCountFourNeighbourSteps) {
   EXPECT_EQ(d[14 * 200 + 13], 7);  // 3 across and 4 up.
 }
 
+// MapGrid's exceptions: a path cell seeds the distances whatever its
+// cost, and the cells under the robot are crossed even when inscribed or
+// lethal.
+TEST(LocalPlanner, DistanceMapsCrossTheCellsUnderTheRobot) {
+  Costmap map = TenMetres();
+  for (int r = 0; r < map.rows(); ++r) {
+    map.SetObstacle(100, r);  // A wall across the whole map at x = 0.
+  }
+  map.Inflate();
+  std::vector<int> d;
+  GridDistances(map, {Vector2i(90, 50)}, &d);
+  EXPECT_EQ(d[50 * 200 + 110], -1);  // Walled off.
+  // A seed on the wall itself still counts (distance 0), but goes nowhere.
+  GridDistances(map, {Vector2i(100, 50)}, &d);
+  EXPECT_EQ(d[50 * 200 + 100], 0);
+  EXPECT_EQ(d[50 * 200 + 101], -1);
+  // The robot astride the wall: 0.62 x 0.53 m centred on (0, -2.475)
+  // (cell (100, 50)) spans x in [-0.285, 0.335], cells 94..106, and y in
+  // [-2.74, -2.21], cells 45..55; the wall's inscribed cells are 95..105
+  // (within 5.3 cells). 20 steps from (90, 50) straight to (110, 50).
+  const cv::Mat robot =
+      RobotCells(map, {0.025, -2.475, 0.0}, Vector2d(0.62, 0.53));
+  EXPECT_EQ(robot.at<uint8_t>(50, 100), 255);
+  EXPECT_EQ(robot.at<uint8_t>(50, 94), 255);
+  EXPECT_EQ(robot.at<uint8_t>(50, 93), 0);
+  EXPECT_EQ(robot.at<uint8_t>(55, 100), 255);
+  EXPECT_EQ(robot.at<uint8_t>(56, 100), 0);
+  GridDistances(map, {Vector2i(90, 50)}, &d, robot);
+  EXPECT_EQ(d[50 * 200 + 110], 20);
+}
+
+// With its outline on a lethal cell every sample is invalid, in place
+// too: base_local_planner then backs up at escape_vel all the same (BARN:
+// -0.5 m/s), and samples no forward motion until it has moved
+// escape_reset_dist.
+TEST(LocalPlanner, BacksUpWhenNothingIsValid) {
+  Costmap map = TenMetres();
+  // The footprint's front edge is at x = 0.31: cell 106 spans
+  // [0.30, 0.35).
+  map.SetObstacle(106, 100);
+  map.Inflate();
+  LocalPlanner planner{LocalPlannerSpec()};
+  RobotSpec robot;
+  robot.v_max = 2.0;
+  robot.omega_max = 4.0;
+  const std::vector<Vector2d> plan = {{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}};
+  const Pose2 pose{0.0, 0.0, 0.0};
+  LocalDecision d = planner.Decide(map, pose, plan, 0.0, 0.0, 0.05, robot);
+  ASSERT_TRUE(d.valid);
+  EXPECT_EQ(d.mode, "escape");
+  EXPECT_DOUBLE_EQ(d.action.v, -0.5);
+  EXPECT_DOUBLE_EQ(d.action.omega, 0.0);
+  EXPECT_EQ(d.valid_candidates, 0);
+  // 6 x 20 forward samples, 20 in place, the escape.
+  EXPECT_EQ(d.candidates, 6 * 20 + 20 + 1);
+  // Still escaping (it has not moved): no forward samples, in place and
+  // the escape only.
+  d = planner.Decide(map, pose, plan, -0.5, 0.0, 0.05, robot);
+  EXPECT_EQ(d.mode, "escape");
+  EXPECT_EQ(d.candidates, 20 + 1);
+}
+
 // A costmap view of fixed values, to check the critics' arithmetic.
 class FixedView : public dwa::CostmapView {
  public:
