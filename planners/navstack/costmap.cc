@@ -28,27 +28,8 @@ double Costmap::ObstacleDistanceAt(const Vector2d& p) const {
   return distance_.at<float>(c.y(), c.x()) * spec_.resolution;
 }
 
-Vector2i Costmap::CellOf(const Vector2d& p) const {
-  const Vector2d q = (p - origin_) / spec_.resolution;
-  return {static_cast<int>(std::floor(q.x())),
-          static_cast<int>(std::floor(q.y()))};
-}
-
 Vector2d Costmap::CenterOf(int col, int row) const {
   return origin_ + spec_.resolution * Vector2d(col + 0.5, row + 0.5);
-}
-
-bool Costmap::Contains(const Vector2d& p) const {
-  const Vector2i c = CellOf(p);
-  return c.x() >= 0 && c.y() >= 0 && c.x() < cols() && c.y() < rows();
-}
-
-uint8_t Costmap::CostAt(const Vector2d& p) const {
-  const Vector2i c = CellOf(p);
-  if (c.x() < 0 || c.y() < 0 || c.x() >= cols() || c.y() >= rows()) {
-    return kFreeCost;
-  }
-  return cost_.at<uint8_t>(c.y(), c.x());
 }
 
 void Costmap::ClearRay(const Vector2d& from, const Vector2d& to,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -57,11 +58,22 @@ class Costmap {
   // Marks one cell lethal (a static map's cell; tests).
   void SetObstacle(int col, int row) { obstacles_.at<uint8_t>(row, col) = 255; }
 
-  // The cost of the cell holding `p`; free outside the map.
-  uint8_t CostAt(const Eigen::Vector2d& p) const;
-  bool Contains(const Eigen::Vector2d& p) const;
+  // The cost of the cell holding `p`; free outside the map. (These three
+  // are inline: the local planner asks them for every outline point.)
+  uint8_t CostAt(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2i c = CellOf(p);
+    return Holds(c) ? cost_.at<uint8_t>(c.y(), c.x()) : kFreeCost;
+  }
+  bool Contains(const Eigen::Vector2d& p) const { return Holds(CellOf(p)); }
   // Cell of a point (may lie outside) and centre of a cell.
-  Eigen::Vector2i CellOf(const Eigen::Vector2d& p) const;
+  Eigen::Vector2i CellOf(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d q = (p - origin_) / spec_.resolution;
+    return {static_cast<int>(std::floor(q.x())),
+            static_cast<int>(std::floor(q.y()))};
+  }
+  bool Holds(const Eigen::Vector2i& c) const {
+    return c.x() >= 0 && c.y() >= 0 && c.x() < cols() && c.y() < rows();
+  }
   Eigen::Vector2d CenterOf(int col, int row) const;
   uint8_t cost(int col, int row) const { return cost_.at<uint8_t>(row, col); }
   // Distance from `p`'s cell to the nearest lethal cell as the last

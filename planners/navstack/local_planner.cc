@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <numbers>
 
@@ -18,39 +17,40 @@ void GridDistances(const Costmap& map, const std::vector<Vector2i>& seeds,
                    std::vector<int>* distance, const cv::Mat& robot) {
   const int cols = map.cols();
   const int rows = map.rows();
-  distance->assign(static_cast<size_t>(cols) * rows, -1);
-  std::deque<int> queue;
-  // MapGrid crosses the cells under the robot whatever their cost.
-  auto open = [&](int x, int y) {
-    return map.cost(x, y) < kInscribedCost ||
-           (!robot.empty() && robot.at<uint8_t>(y, x) != 0);
+  const size_t n = static_cast<size_t>(cols) * rows;
+  distance->assign(n, -1);
+  int* d = distance->data();
+  // Which cells the distances may enter: MapGrid's below the inscribed
+  // cost, and the cells under the robot whatever their cost. The costmaps
+  // are continuous single-channel images, so cell i is element i.
+  const uint8_t* cost = map.costs().ptr<uint8_t>();
+  const uint8_t* under = robot.empty() ? nullptr : robot.ptr<uint8_t>();
+  auto open = [&](size_t i) {
+    return cost[i] < kInscribedCost || (under != nullptr && under[i] != 0);
   };
+  // Breadth first: every cell enters the queue at most once.
+  std::vector<int> queue;
+  queue.reserve(n);
   for (const Vector2i& c : seeds) {
-    if (c.x() < 0 || c.y() < 0 || c.x() >= cols || c.y() >= rows) {
+    if (!map.Holds(c)) {
       continue;
     }
     const int i = c.y() * cols + c.x();
-    if ((*distance)[i] < 0) {
-      (*distance)[i] = 0;
+    if (d[i] < 0) {
+      d[i] = 0;
       queue.push_back(i);
     }
   }
-  constexpr int kDx[4] = {1, -1, 0, 0};
-  constexpr int kDy[4] = {0, 0, 1, -1};
-  while (!queue.empty()) {
-    const int i = queue.front();
-    queue.pop_front();
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int i = queue[head];
     const int x = i % cols;
-    const int y = i / cols;
-    for (int k = 0; k < 4; ++k) {
-      const int nx = x + kDx[k];
-      const int ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= cols || ny >= rows) {
-        continue;
-      }
-      const int j = ny * cols + nx;
-      if ((*distance)[j] < 0 && open(nx, ny)) {
-        (*distance)[j] = (*distance)[i] + 1;
+    const int next = d[i] + 1;
+    const int neighbours[4] = {x + 1 < cols ? i + 1 : -1, x > 0 ? i - 1 : -1,
+                               i + cols < static_cast<int>(n) ? i + cols : -1,
+                               i - cols};
+    for (const int j : neighbours) {
+      if (j >= 0 && d[j] < 0 && open(j)) {
+        d[j] = next;
         queue.push_back(j);
       }
     }
@@ -96,11 +96,12 @@ double FootprintCostAt(const Costmap& map, const Vector2d& c, double yaw,
     const Vector2d& b = corners[(e + 1) % 4];
     const int n = static_cast<int>(std::ceil((b - a).norm() / step));
     for (int i = 0; i <= n; ++i) {
-      const Vector2d q = a + (b - a) * (static_cast<double>(i) / n);
-      if (!map.Contains(q)) {
+      const Vector2i cell =
+          map.CellOf(a + (b - a) * (static_cast<double>(i) / n));
+      if (!map.Holds(cell)) {
         return -1.0;
       }
-      const uint8_t cost = map.CostAt(q);
+      const uint8_t cost = map.cost(cell.x(), cell.y());
       if (cost == kLethalCost) {
         return -1.0;
       }
@@ -234,7 +235,9 @@ LocalDecision LocalPlanner::Decide(const Costmap& local, const Pose2& pose,
     double wi = omega;
     double occ = 0.0, path = 0.0, goal = 0.0;
     double cost = 0.0;
-    arc.assign(1, Vector2d::Zero());
+    if (record_arcs_) {
+      arc.assign(1, Vector2d::Zero());
+    }
     for (int i = 0; i < steps; ++i) {
       if (!local.Contains(p.xy())) {
         cost = kHits;
@@ -258,7 +261,9 @@ LocalDecision LocalPlanner::Decide(const Costmap& local, const Pose2& pose,
       wi = Toward(cw, wi, spec_.acc_lim_theta, h);
       p = Pose2{p.x + vi * std::cos(p.yaw) * h, p.y + vi * std::sin(p.yaw) * h,
                 p.yaw + wi * h};
-      arc.push_back(pose.Inverse(p.xy()));
+      if (record_arcs_) {
+        arc.push_back(pose.Inverse(p.xy()));
+      }
     }
     if (cost == 0.0) {
       cost = spec_.pdist_scale * path + spec_.gdist_scale * goal +
@@ -266,6 +271,9 @@ LocalDecision LocalPlanner::Decide(const Costmap& local, const Pose2& pose,
     }
     ++decision.candidates;
     decision.valid_candidates += cost >= 0.0;
+    if (!record_arcs_) {
+      return cost;
+    }
     arcs_.push_back(arc);
     arc_scores_.push_back(
         cost >= 0.0 ? -cost : -std::numeric_limits<double>::infinity());

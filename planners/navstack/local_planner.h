@@ -71,6 +71,9 @@ class LocalPlanner {
                        const std::vector<Eigen::Vector2d>& plan, double v,
                        double omega, double dt, const RobotSpec& robot);
 
+  // Whether Decide keeps its arcs (only traces draw them: not keeping
+  // them saves a tenth of its time).
+  void RecordArcs(bool record) { record_arcs_ = record; }
   // The last decision's arcs in the body frame, for traces.
   const std::vector<std::vector<Eigen::Vector2d>>& arcs() const {
     return arcs_;
@@ -85,6 +88,7 @@ class LocalPlanner {
   void UpdateFlags(const Pose2& pose, const LocalDecision& d);
 
   LocalPlannerSpec spec_;
+  bool record_arcs_ = true;
   bool rotating_negative_ = false, rotating_positive_ = false;
   bool stuck_negative_ = false, stuck_positive_ = false;
   bool escaping_ = false;

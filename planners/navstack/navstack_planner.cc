@@ -292,6 +292,7 @@ Action NavStackPlanner::Act(const Observation& o, PlannerTrace* trace) {
     throw std::runtime_error("nav-stack needs the laser scan");
   }
   Sense(o);
+  local_planner_.RecordArcs(trace != nullptr);
   Action action;
   if (state_ == State::kRecovering) {
     action = Recover(o);

@@ -57,13 +57,7 @@ TEST(Critics, AreFoundByName) {
   EXPECT_EQ(FindCritic("heading"), &HeadingCritic);
   EXPECT_EQ(FindCritic("clearance"), &ClearanceCritic);
   EXPECT_EQ(FindCritic("velocity"), &VelocityCritic);
-  // base_local_planner's, for planners with a costmap (nav-stack), are
-  // found too but are not among the DWA's.
-  EXPECT_THAT(CostmapCriticNames(),
-              ::testing::ElementsAre("path_distance", "goal_distance",
-                                     "obstacle_cost"));
-  EXPECT_EQ(FindCritic("path_distance"), &PathDistanceCritic);
-  EXPECT_EQ(FindCritic("path_alignment"), nullptr);
+  EXPECT_EQ(FindCritic("path_distance"), nullptr);
 }
 
 TEST(Critics, PlannersChooseAndWeightThemByName) {

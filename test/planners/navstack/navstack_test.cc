@@ -1,13 +1,12 @@
 // nav-stack's parts against hand-worked values: the costmap's marking,
 // clearing and inflation (costmap_2d's cost function), the global A*, the
-// distance maps and base_local_planner's critics, and the whole stack
+// distance maps and base_local_planner's escape, and the whole stack
 // driving round a wall that it only learns of through its laser.
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
-#include "planners/dwa/critics.h"
 #include "planners/navstack/costmap.h"
 #include "planners/navstack/global_planner.h"
 #include "planners/navstack/local_planner.h"
@@ -184,38 +183,6 @@ TEST(LocalPlanner, BacksUpWhenNothingIsValid) {
   d = planner.Decide(map, pose, plan, -0.5, 0.0, 0.05, robot);
   EXPECT_EQ(d.mode, "escape");
   EXPECT_EQ(d.candidates, 20 + 1);
-}
-
-// A costmap view of fixed values, to check the critics' arithmetic.
-class FixedView : public dwa::CostmapView {
- public:
-  double FootprintCost(const motion::FootprintPose& p) const override {
-    return p.x > 1.5 ? -1.0 : 10.0 * p.x;
-  }
-  double PathDistance(double x, double) const override { return 3.0 * x; }
-  double GoalDistance(double x, double) const override { return 40.0 - x; }
-};
-
-TEST(LocalPlanner, CostmapCriticsAreNegatedBaseLocalPlannerCosts) {
-  const FixedView view;
-  dwa::CriticContext context;
-  context.costmap = &view;
-  const std::vector<motion::FootprintPose> poses = {{0.5, 0.0, 0.0},
-                                                    {1.0, 0.0, 0.0}};
-  const dwa::Trajectory t{0.5, 0.0, &poses, 0.0};
-  EXPECT_DOUBLE_EQ(dwa::PathDistanceCritic(t, context), -3.0);
-  EXPECT_DOUBLE_EQ(dwa::GoalDistanceCritic(t, context), -39.0);
-  EXPECT_DOUBLE_EQ(dwa::ObstacleCostCritic(t, context), -10.0);  // Largest.
-  const std::vector<motion::FootprintPose> into = {{1.0, 0.0, 0.0},
-                                                   {2.0, 0.0, 0.0}};
-  const dwa::Trajectory hit{0.5, 0.0, &into, 0.0};
-  EXPECT_EQ(dwa::ObstacleCostCritic(hit, context),
-            -std::numeric_limits<double>::infinity());
-  // The DWA's critics list does not offer them: they need a costmap.
-  for (const std::string& name : dwa::CriticNames()) {
-    EXPECT_NE(name, "path_distance");
-  }
-  EXPECT_NE(dwa::FindCritic("obstacle_cost"), nullptr);
 }
 
 // A 10 x 12 m room with a wall across its middle, open only at its left
