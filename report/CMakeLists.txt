@@ -14,7 +14,8 @@ add_library(povbench_report
   stats.cc
   summary.cc
   html_page.cc
-  table.cc)
+  table.cc
+  trajectory_json.cc)
 target_include_directories(povbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_report PUBLIC povbench_common
   nlohmann_json::nlohmann_json)

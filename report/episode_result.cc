@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "report/metrics.h"
+#include "report/trajectory_json.h"
 
 namespace povbench {
 
@@ -129,36 +130,6 @@ void ReadMetric(const nlohmann::json& j, const MetricDef& m, EpisodeResult* r) {
   SetMetric(m, it->get<double>(), r);
 }
 
-nlohmann::json TrajectoryJson(const std::vector<TrajectorySample>& samples) {
-  // Rounded to 0.1 mm, 1e-5 rad and 1 ms: enough for every plot and
-  // render, and a paper suite's trajectories fit in a third of the bytes
-  // that 17 significant digits take. Dividing by the scale (not
-  // multiplying by its inverse) gives the double nearest the decimal,
-  // which prints short.
-  const auto round = [](double x, double scale) {
-    return std::round(x * scale) / scale;
-  };
-  nlohmann::json t = nlohmann::json::array();
-  for (const TrajectorySample& s : samples) {
-    t.push_back({round(s.t, 1e3), round(s.x, 1e4), round(s.y, 1e4),
-                 round(s.yaw, 1e5), round(s.v, 1e4), round(s.omega, 1e4)});
-  }
-  return t;
-}
-
-std::vector<TrajectorySample> TrajectoryFromJson(const nlohmann::json& t) {
-  std::vector<TrajectorySample> out;
-  for (const auto& s : t) {
-    if (!s.is_array() || s.size() < 6) {
-      throw std::invalid_argument(
-          "a trajectory sample is [t, x, y, yaw, v, omega]");
-    }
-    out.push_back({s[0].get<double>(), s[1].get<double>(), s[2].get<double>(),
-                   s[3].get<double>(), s[4].get<double>(), s[5].get<double>()});
-  }
-  return out;
-}
-
 }  // namespace
 
 int TimeHistogram::Bin(double ms) {
@@ -237,7 +208,7 @@ nlohmann::json ToJson(const EpisodeResult& r) {
     j[it.key()] = it.value();
   }
   if (!r.trajectory.empty()) {
-    j["trajectory"] = TrajectoryJson(r.trajectory);
+    j["trajectory_d2"] = TrajectoryD2Json(r.trajectory);
   }
   return j;
 }
@@ -272,7 +243,7 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
       "scenario",         "pair",           "repeat",
       "planner",          "outcome",        "reason",
       "compute_ms",       "compute_cpu_ms", "compute_hist",
-      "compute_cpu_hist", "trajectory"};
+      "compute_cpu_hist", "trajectory",     "trajectory_d2"};
   for (const MetricDef& m : EpisodeMetrics()) {
     known.insert(std::string(m.key));
     ReadMetric(j, m, &r);
@@ -285,8 +256,10 @@ EpisodeResult EpisodeResultFromJson(const nlohmann::json& j) {
   ReadHistogram(j, "compute_hist", &r.compute_hist);
   // Absent from reports older than the CPU-time gate: left empty.
   ReadHistogram(j, "compute_cpu_hist", &r.compute_cpu_hist);
-  if (j.contains("trajectory") && j["trajectory"].is_array()) {
-    r.trajectory = TrajectoryFromJson(j["trajectory"]);
+  if (j.contains("trajectory_d2")) {
+    r.trajectory = TrajectoryFromD2(j["trajectory_d2"]);
+  } else if (j.contains("trajectory") && j["trajectory"].is_array()) {
+    r.trajectory = TrajectoryFromSamples(j["trajectory"]);  // Older reports.
   }
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (!known.count(it.key())) {

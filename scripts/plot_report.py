@@ -299,6 +299,23 @@ def trajectories(report, out, scenario):
     save(fig, out, f"trajectories_{scenario}")
 
 
+def expand_trajectories(report):
+    """Turns each episode's trajectory_d2 (docs/formats.md: six integers a
+    sample, the second differences of each field in thousandths) into the
+    list [[t, x, y, yaw, v, omega], ...] that older reports hold, so the
+    plots read either."""
+    for e in report.get("episodes", []):
+        d2 = e.pop("trajectory_d2", None)
+        if d2 is None:
+            continue
+        units, delta, samples = [0] * 6, [0] * 6, []
+        for k in range(0, len(d2), 6):
+            delta = [d + s for d, s in zip(delta, d2[k:k + 6])]
+            units = [u + d for u, d in zip(units, delta)]
+            samples.append([u / 1000 for u in units])
+        e["trajectory"] = samples
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("report")
@@ -312,6 +329,7 @@ def main():
         report = json.load(f)
     if report.get("schema") != "povbench.report/1":
         sys.exit(f"{args.report}: schema: expected povbench.report/1")
+    expand_trajectories(report)
     out = args.out or os.path.join(os.path.dirname(os.path.abspath(args.report)), "figures")
     os.makedirs(out, exist_ok=True)
     style()

@@ -7,7 +7,31 @@ from . import _povbench
 # named "<key>.<field>" (compute_ms.p50, ...).
 _NESTED = ("compute_ms", "compute_cpu_ms", "outcomes")
 # Lists that stay out of the frames (one cell would not hold them well).
-_LISTS = ("trajectory", "compute_hist", "compute_cpu_hist")
+_LISTS = ("trajectory", "trajectory_d2", "compute_hist",
+          "compute_cpu_hist")
+
+# trajectory_d2 (docs/formats.md): six integers a sample, the second
+# differences of each field in thousandths of (s, m, m, rad, m/s, rad/s).
+_TRAJECTORY_FIELDS = 6
+_TRAJECTORY_UNITS = 1000
+
+
+def trajectory_samples(episode):
+    """An episode's trajectory as [[t, x, y, yaw, v, omega], ...] (s, m, m,
+    rad, m/s, rad/s), from either form a report may hold: the compact
+    trajectory_d2 or the older trajectory; [] when it has none."""
+    if "trajectory_d2" in episode:
+        d2 = episode["trajectory_d2"]
+        units = [0] * _TRAJECTORY_FIELDS
+        delta = [0] * _TRAJECTORY_FIELDS
+        samples = []
+        for k in range(0, len(d2), _TRAJECTORY_FIELDS):
+            for i in range(_TRAJECTORY_FIELDS):
+                delta[i] += d2[k + i]
+                units[i] += delta[i]
+            samples.append([u / _TRAJECTORY_UNITS for u in units])
+        return samples
+    return episode.get("trajectory", [])
 
 
 def _flatten(row):
@@ -89,5 +113,12 @@ class Report:
 
 
 def load_report(path):
-    """Reads a report with the CLI's checks (InputError when invalid)."""
-    return Report(_povbench._read_report(str(path)), str(path))
+    """Reads a report with the CLI's checks (InputError when invalid).
+    Trajectories, however stored, are episodes' "trajectory" lists of
+    [t, x, y, yaw, v, omega]."""
+    data = _povbench._read_report(str(path))
+    for episode in data.get("episodes", []):
+        if "trajectory_d2" in episode:
+            episode["trajectory"] = trajectory_samples(episode)
+            del episode["trajectory_d2"]
+    return Report(data, str(path))

@@ -516,6 +516,31 @@ class ReportTest(TmpDir):
                          ["goal-seeker", "py-goal-seeker"])
         self.assertEqual(list(summary["n"]), [3, 3])
 
+    def episode(self, **trajectory):
+        return {"scenario": "env1", "pair": 0, "planner": "povnav",
+                "outcome": "success", **trajectory}
+
+    def test_trajectories_read_the_same_from_either_form(self):
+        # Second differences of thousandths, summed twice by hand: t 0, 100,
+        # 200 ms; x 1000, 1050, 1100 mm; yaw 100, 100, 90 mrad; v 0, 500,
+        # 500 mm/s; y and omega 0.
+        d2 = [0, 1000, 0, 100, 0, 0,
+              100, -950, 0, -100, 500, 0,
+              0, 0, 0, -10, -500, 0]
+        expected = [[0.0, 1.0, 0.0, 0.1, 0.0, 0.0],
+                    [0.1, 1.05, 0.0, 0.1, 0.5, 0.0],
+                    [0.2, 1.1, 0.0, 0.09, 0.5, 0.0]]
+        for name, episode in (("new", self.episode(trajectory_d2=d2)),
+                              ("old", self.episode(trajectory=expected))):
+            with open(self.out(name + ".json"), "w") as f:
+                json.dump({"schema": "povbench.report/1",
+                           "episodes": [episode]}, f)
+            report = povbench.load_report(self.out(name + ".json"))
+            self.assertEqual(report.episodes[0]["trajectory"], expected, name)
+            self.assertNotIn("trajectory_d2", report.episodes[0])
+        self.assertEqual(povbench.report.trajectory_samples(
+            self.episode(trajectory_d2=d2)), expected)
+
 
 if __name__ == "__main__":
     unittest.main()
