@@ -85,7 +85,8 @@ int RunTableCommand(const std::vector<std::string>& argv) {
   std::vector<std::string> labels;
   const std::vector<std::string> given = args.List("labels");
   for (size_t i = 0; i < args.positional().size(); ++i) {
-    reports.push_back(ReadReport(args.positional()[i]));
+    reports.push_back(
+        ReadReport(args.positional()[i], TrajectoryReading::kSkip));
     MarkIfStale(reports.back(), args.positional()[i], format);
     labels.push_back(
         i < given.size()

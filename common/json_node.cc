@@ -27,12 +27,13 @@ std::string LineColumn(const std::string& text, size_t byte) {
 
 }  // namespace
 
-nlohmann::json ParseJsonText(const std::string& text, const std::string& file) {
+nlohmann::json ParseJsonText(const std::string& text, const std::string& file,
+                             const nlohmann::json::parser_callback_t& keep) {
   if (const auto problem = FindJsonStructureProblem(text)) {
     throw InputError(file, LineColumn(text, problem->byte), problem->problem);
   }
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, keep);
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann's message is "[json.exception.parse_error.101] parse error at
     // line L, column C: syntax error ..."; keep the part after the prefix.
@@ -54,8 +55,9 @@ nlohmann::json ParseJsonText(const std::string& text, const std::string& file) {
   }
 }
 
-nlohmann::json ParseJsonFile(const std::string& file, size_t max_bytes) {
-  return ParseJsonText(ReadFile(file, max_bytes), file);
+nlohmann::json ParseJsonFile(const std::string& file, size_t max_bytes,
+                             const nlohmann::json::parser_callback_t& keep) {
+  return ParseJsonText(ReadFile(file, max_bytes), file, keep);
 }
 
 JsonNode::JsonNode(const nlohmann::json& value, std::string file,

@@ -16,9 +16,15 @@ namespace povbench {
 // document, turning a syntax error, nesting deeper than kMaxJsonDepth or a
 // duplicate key (common/json_guard.h) into an InputError that names the
 // file, the line and the column.
-nlohmann::json ParseJsonFile(const std::string& file,
-                             size_t max_bytes = kMaxInputFileBytes);
-nlohmann::json ParseJsonText(const std::string& text, const std::string& file);
+// `keep`, when given, is nlohmann's parser callback: a value it returns
+// false for is parsed but not stored (a reader that needs less of a big
+// document).
+nlohmann::json ParseJsonFile(
+    const std::string& file, size_t max_bytes = kMaxInputFileBytes,
+    const nlohmann::json::parser_callback_t& keep = nullptr);
+nlohmann::json ParseJsonText(
+    const std::string& text, const std::string& file,
+    const nlohmann::json::parser_callback_t& keep = nullptr);
 
 // A strict, path-tracking view of one value inside a JSON document: every
 // accessor that finds the wrong type, a missing key or an unknown key throws

@@ -116,7 +116,12 @@ nlohmann::json ToJson(const Report& report);
 // Throws InputError naming `file` when the document is not a valid
 // povbench.report/1 (another schema, a malformed episode).
 Report ReportFromJson(const nlohmann::json& document, const std::string& file);
-Report ReadReport(const std::string& file);
+// What of a report file to read: everything, or all but the episodes'
+// trajectories (most of the bytes of a report with them; tables, the gate
+// and power do not use them).
+enum class TrajectoryReading { kRead, kSkip };
+Report ReadReport(const std::string& file,
+                  TrajectoryReading trajectories = TrajectoryReading::kRead);
 
 // Writes through a temporary file in the same directory and a rename, so a
 // reader never sees half a report. Throws InputError when it cannot.

@@ -121,8 +121,18 @@ Report ReportFromJson(const nlohmann::json& document, const std::string& file) {
   return report;
 }
 
-Report ReadReport(const std::string& file) {
-  return ReportFromJson(ParseJsonFile(file, kMaxReportFileBytes), file);
+Report ReadReport(const std::string& file, TrajectoryReading trajectories) {
+  if (trajectories == TrajectoryReading::kRead) {
+    return ReportFromJson(ParseJsonFile(file, kMaxReportFileBytes), file);
+  }
+  // An episode's keys are at depth 3 (document, "episodes", the episode);
+  // returning false at a key drops the key and its value from the DOM.
+  const auto keep = [](int depth, nlohmann::json::parse_event_t event,
+                       nlohmann::json& parsed) {
+    return !(depth == 3 && event == nlohmann::json::parse_event_t::key &&
+             (parsed == "trajectory_d2" || parsed == "trajectory"));
+  };
+  return ReportFromJson(ParseJsonFile(file, kMaxReportFileBytes, keep), file);
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
