@@ -2,9 +2,12 @@
 // against integers worked out by hand, and the older form still read.
 #include "report/trajectory_json.h"
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "report/episode_result.h"
+#include "report/report.h"
 
 namespace povbench {
 namespace {
@@ -93,6 +96,32 @@ TEST(TrajectoryJson, AnEpisodeWritesTheCompactFormAndReadsBoth) {
   const EpisodeResult again = EpisodeResultFromJson(written);
   EXPECT_EQ(again.trajectory[1].v, 0.5);
   EXPECT_TRUE(again.extra.empty());  // A known key, not kept as unknown.
+}
+
+}  // namespace
+}  // namespace povbench
+
+namespace povbench {
+namespace {
+
+TEST(TrajectoryJson, ReadingWithoutTrajectoriesDropsOnlyThem) {
+  nlohmann::json episode = MinimalEpisode();
+  episode["time_s"] = 12.5;
+  episode["trajectory_d2"] = {0, 1500, 2250, 100, 0, 0};
+  episode["later_key"] = {{"trajectory", 1}};  // Deeper: kept.
+  const std::string path = ::testing::TempDir() + "skip_trajectories.json";
+  std::ofstream(path) << nlohmann::json{
+      {"schema", kReportSchema},
+      {"episodes",
+       {episode}}}.dump();
+  const Report full = ReadReport(path);
+  const Report skipped = ReadReport(path, TrajectoryReading::kSkip);
+  ASSERT_EQ(full.episodes.size(), 1u);
+  ASSERT_EQ(skipped.episodes.size(), 1u);
+  EXPECT_EQ(full.episodes[0].trajectory.size(), 1u);
+  EXPECT_TRUE(skipped.episodes[0].trajectory.empty());
+  EXPECT_EQ(skipped.episodes[0].time_s, 12.5);
+  EXPECT_EQ(skipped.episodes[0].extra["later_key"]["trajectory"], 1);
 }
 
 }  // namespace
