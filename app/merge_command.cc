@@ -23,6 +23,10 @@ const CommandSpec& MergeCommandSpec() {
           {.name = "out",
            .value_name = "R.json",
            .help = "the merged report to write (required)"},
+          {.name = "compact-trajectories",
+           .takes_value = false,
+           .help = "write trajectories as `trajectory_d2` (1 mm, a third "
+                   "of the bytes; docs/formats.md) instead of `trajectory`"},
       }};
   return spec;
 }
@@ -79,7 +83,10 @@ int RunMergeCommand(const std::vector<std::string>& argv) {
     }
   }
   Summarize(&merged);
-  WriteReport(*out, merged);
+  WriteReport(*out, merged,
+              args.Has("compact-trajectories")
+                  ? TrajectoryForm::kSecondDifferences
+                  : TrajectoryForm::kSamples);
   std::fprintf(stderr, "povbench: merged %zu reports, %zu episodes, into %s\n",
                parts.size(), merged.episodes.size(), out->c_str());
   return 0;

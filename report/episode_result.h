@@ -88,7 +88,14 @@ struct EpisodeResult {
   bool success() const { return outcome == Outcome::kSuccess; }
 };
 
-nlohmann::json ToJson(const EpisodeResult& result);
+// How ToJson writes a trajectory (docs/formats.md): `trajectory`, samples
+// [t, x, y, yaw, v, omega] (every run writes this form), or the compact
+// `trajectory_d2`, a third of the bytes (`povbench merge
+// --compact-trajectories`). Readers take either.
+enum class TrajectoryForm { kSamples, kSecondDifferences };
+
+nlohmann::json ToJson(const EpisodeResult& result,
+                      TrajectoryForm form = TrajectoryForm::kSamples);
 // Throws std::invalid_argument on a malformed entry.
 EpisodeResult EpisodeResultFromJson(const nlohmann::json& j);
 

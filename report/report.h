@@ -112,7 +112,8 @@ void Summarize(Report* report);
 std::vector<std::string> ReportOrder(const Report& report, const char* field,
                                      const std::string EpisodeResult::*member);
 
-nlohmann::json ToJson(const Report& report);
+nlohmann::json ToJson(const Report& report,
+                      TrajectoryForm form = TrajectoryForm::kSamples);
 // Throws InputError naming `file` when the document is not a valid
 // povbench.report/1 (another schema, a malformed episode).
 Report ReportFromJson(const nlohmann::json& document, const std::string& file);
@@ -121,6 +122,7 @@ Report ReadReport(const std::string& file);
 // Writes through a temporary file in the same directory and a rename, so a
 // reader never sees half a report. Throws InputError when it cannot.
 void WriteFileAtomically(const std::string& path, const std::string& content);
-void WriteReport(const std::string& path, const Report& report);
+void WriteReport(const std::string& path, const Report& report,
+                 TrajectoryForm form = TrajectoryForm::kSamples);
 
 }  // namespace povbench

@@ -57,13 +57,13 @@ nlohmann::json SummaryJson(const SummaryRow& r) {
 
 }  // namespace
 
-nlohmann::json ToJson(const Report& report) {
+nlohmann::json ToJson(const Report& report, TrajectoryForm form) {
   nlohmann::json j;
   j["schema"] = kReportSchema;
   j["context"] = report.context;
   nlohmann::json episodes = nlohmann::json::array();
   for (const EpisodeResult& e : report.episodes) {
-    episodes.push_back(ToJson(e));
+    episodes.push_back(ToJson(e, form));
   }
   j["episodes"] = std::move(episodes);
   nlohmann::json summary = nlohmann::json::array();
@@ -160,14 +160,16 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   }
 }
 
-void WriteReport(const std::string& path, const Report& report) {
+void WriteReport(const std::string& path, const Report& report,
+                 TrajectoryForm form) {
   // Indented for people to read and diff; but trajectories, one number a
   // line, would triple the size of a paper suite's report, so a report
   // that holds them is written compact.
   const bool trajectories =
       std::any_of(report.episodes.begin(), report.episodes.end(),
                   [](const EpisodeResult& e) { return !e.trajectory.empty(); });
-  WriteFileAtomically(path, ToJson(report).dump(trajectories ? -1 : 1) + "\n");
+  WriteFileAtomically(path,
+                      ToJson(report, form).dump(trajectories ? -1 : 1) + "\n");
 }
 
 }  // namespace povbench

@@ -1,8 +1,10 @@
 // The run: determinism across jobs, shards and resumes; planners that fail;
 // bad input.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <thread>
 
@@ -66,6 +68,51 @@ TEST(Run, ThreeShardsMergedEqualTheWholeRun) {
     EXPECT_DOUBLE_EQ(m.summary[i].Metric("spl"),
                      whole.summary[i].Metric("spl"));
   }
+}
+
+// Shards written with trajectories, merged in the compact form: the
+// merged file holds `trajectory_d2` only, the episodes' metrics are the
+// whole run's, and every sample is the whole run's to the form's 1e-3.
+TEST(Run, CompactMergeKeepsTheTrajectoriesToAMillimetre) {
+  const std::string dir = testing::TempDir("compact");
+  const Report whole = RunCli(dir + "/whole.json", "--jobs 2 --trajectories");
+  std::string parts;
+  for (int i = 1; i <= 2; ++i) {
+    const std::string part = dir + "/part" + std::to_string(i) + ".json";
+    RunCli(part, "--trajectories --shard " + std::to_string(i) + "/2");
+    parts += " " + part;
+  }
+  const auto merged = testing::RunPovbench(
+      "merge --compact-trajectories --out " + dir + "/m.json" + parts);
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  std::ifstream in(dir + "/m.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_THAT(text, HasSubstr("\"trajectory_d2\""));
+  EXPECT_THAT(text, ::testing::Not(HasSubstr("\"trajectory\"")));
+  const Report m = ReadReport(dir + "/m.json");
+  ASSERT_EQ(m.episodes.size(), whole.episodes.size());
+  size_t samples = 0;
+  for (const EpisodeResult& a : whole.episodes) {
+    const auto b = std::find_if(
+        m.episodes.begin(), m.episodes.end(), [&](const EpisodeResult& e) {
+          return e.scenario == a.scenario && e.pair == a.pair &&
+                 e.planner == a.planner;
+        });
+    ASSERT_NE(b, m.episodes.end());
+    EXPECT_EQ(b->outcome, a.outcome);
+    EXPECT_EQ(b->time_s, a.time_s);
+    EXPECT_EQ(b->path_length_m, a.path_length_m);
+    EXPECT_EQ(b->min_clearance_m, a.min_clearance_m);
+    ASSERT_EQ(b->trajectory.size(), a.trajectory.size());
+    for (size_t k = 0; k < a.trajectory.size(); ++k) {
+      EXPECT_NEAR(b->trajectory[k].x, a.trajectory[k].x, 5.01e-4);
+      EXPECT_NEAR(b->trajectory[k].y, a.trajectory[k].y, 5.01e-4);
+      EXPECT_NEAR(b->trajectory[k].yaw, a.trajectory[k].yaw, 5.01e-4);
+      EXPECT_NEAR(b->trajectory[k].t, a.trajectory[k].t, 5.01e-4);
+      ++samples;
+    }
+  }
+  EXPECT_GT(samples, 100u);
 }
 
 TEST(Run, KilledHalfwayAndResumedEqualsAnUninterruptedRun) {
