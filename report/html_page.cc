@@ -138,15 +138,10 @@ const char* PlannerColour(size_t i) {
 // Grouped bars of one summary value per scenario and planner, as SVG.
 std::string BarChart(const Report& report, const std::string& title,
                      double (*value)(const SummaryRow&)) {
-  std::vector<std::string> scenarios, planners;
-  for (const SummaryRow& s : report.summary) {
-    if (std::find(scenarios.begin(), scenarios.end(), s.scenario) ==
-        scenarios.end())
-      scenarios.push_back(s.scenario);
-    if (std::find(planners.begin(), planners.end(), s.planner) ==
-        planners.end())
-      planners.push_back(s.planner);
-  }
+  const std::vector<std::string> scenarios =
+      SummaryOrder(report, &SummaryRow::scenario);
+  const std::vector<std::string> planners =
+      SummaryOrder(report, &SummaryRow::planner);
   const double bar = 14, gap = 18, height = 160, left = 40, top = 28;
   const double group = bar * planners.size() + gap;
   const double width = left + group * scenarios.size() + 10;

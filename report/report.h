@@ -112,6 +112,11 @@ void Summarize(Report* report);
 std::vector<std::string> ReportOrder(const Report& report, const char* field,
                                      const std::string EpisodeResult::*member);
 
+// Scenario or planner names of the summary rows (`member` the row's), in
+// the order the rows hold them (the summary follows ReportOrder).
+std::vector<std::string> SummaryOrder(const Report& report,
+                                      const std::string SummaryRow::*member);
+
 nlohmann::json ToJson(const Report& report,
                       TrajectoryForm form = TrajectoryForm::kSamples);
 // Throws InputError naming `file` when the document is not a valid

@@ -293,6 +293,18 @@ std::vector<std::string> ReportOrder(const Report& report, const char* field,
   return order;
 }
 
+std::vector<std::string> SummaryOrder(const Report& report,
+                                      const std::string SummaryRow::*member) {
+  std::vector<std::string> order;
+  std::set<std::string> seen;
+  for (const SummaryRow& s : report.summary) {
+    if (seen.insert(s.*member).second) {
+      order.push_back(s.*member);
+    }
+  }
+  return order;
+}
+
 void Summarize(Report* report) {
   const std::vector<std::string> scenarios =
       ReportOrder(*report, "scenarios", &EpisodeResult::scenario);

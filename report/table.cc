@@ -470,15 +470,12 @@ std::string LongTable(const Report& report, TableFormat format,
 }
 
 std::string WideTable(const Report& report, TableFormat format) {
-  std::vector<std::string> scenarios, planners;
+  const std::vector<std::string> scenarios =
+      SummaryOrder(report, &SummaryRow::scenario);
+  const std::vector<std::string> planners =
+      SummaryOrder(report, &SummaryRow::planner);
   std::map<std::pair<std::string, std::string>, const SummaryRow*> cell;
   for (const SummaryRow& s : report.summary) {
-    if (std::find(scenarios.begin(), scenarios.end(), s.scenario) ==
-        scenarios.end())
-      scenarios.push_back(s.scenario);
-    if (std::find(planners.begin(), planners.end(), s.planner) ==
-        planners.end())
-      planners.push_back(s.planner);
     cell[{s.planner, s.scenario}] = &s;
   }
   std::vector<std::string> header = {"Planner"};
