@@ -1,6 +1,7 @@
 #include "world/sensors/camera_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -13,7 +14,6 @@ using Eigen::Vector3d;
 namespace {
 
 using BinPixel = CameraTables::BinPixel;
-constexpr int kBandRows = CameraTables::kBandRows;
 
 // A counting sort of the pixels by (band, ray), then each short run by
 // slope.
@@ -22,9 +22,10 @@ void SortPixelsIntoBands(const std::vector<uint16_t>& pixel_ray,
                          CameraTables* t) {
   const int w = t->camera.width();
   const int h = t->camera.height();
-  const int bands = (h + kBandRows - 1) / kBandRows;
+  const int band_rows = t->band_rows;
+  const int bands = (h + band_rows - 1) / band_rows;
   auto run_of = [&](int v, size_t i) {
-    return static_cast<size_t>((h - 1 - v) / kBandRows) * fan_rays +
+    return static_cast<size_t>((h - 1 - v) / band_rows) * fan_rays +
            pixel_ray[i];
   };
   std::vector<uint32_t>& run_begin = t->run_begin;
@@ -43,17 +44,21 @@ void SortPixelsIntoBands(const std::vector<uint16_t>& pixel_ray,
   for (int v = h - 1; v >= 0; --v) {
     for (int u = 0; u < w; ++u) {
       const size_t i = static_cast<size_t>(v) * w + u;
-      pixels[next[run_of(v, i)]++] = {
-          static_cast<uint32_t>(i), slope[i],
-          1.0f / std::hypot(t->row_forward[v], t->column_offset[u])};
+      pixels[next[run_of(v, i)]++] = {static_cast<uint32_t>(i), slope[i]};
     }
   }
+  t->run_slopes.assign(run_begin.size() - 1, {0.0f, 0.0f});
   for (size_t r = 0; r + 1 < run_begin.size(); ++r) {
+    if (run_begin[r] == run_begin[r + 1]) {
+      continue;
+    }
     std::sort(pixels.begin() + run_begin[r], pixels.begin() + run_begin[r + 1],
               [](const BinPixel& a, const BinPixel& b) {
                 return a.slope < b.slope ||
                        (a.slope == b.slope && a.index < b.index);
               });
+    t->run_slopes[r] = {pixels[run_begin[r]].slope,
+                        pixels[run_begin[r + 1] - 1].slope};
   }
 }
 
@@ -68,6 +73,7 @@ std::shared_ptr<const CameraTables> MakeCameraTables(const CameraSpec& spec,
       fan_rays_in > 0 ? fan_rays_in : std::max(camera.width(), 2);
   const int w = camera.width();
   const int h = camera.height();
+  t->band_rows = std::clamp(CameraTables::kBandPixels / w, 1, h);
   // RayInBody(u, v) = (c - t sin p, -a, -t cos p - sin p) with a = (u -
   // cx) / fx and t = (v - cy) / fy: a per-column and two per-row terms.
   t->row_forward.resize(h);
@@ -113,6 +119,12 @@ std::shared_ptr<const CameraTables> MakeCameraTables(const CameraSpec& spec,
     t->ray_max_slope[k] = std::max(t->ray_max_slope[k], slope[i]);
   }
   SortPixelsIntoBands(pixel_ray, slope, fan_rays, t.get());
+  t->inverse_horizontal.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t index = t->band_pixels[i].index;
+    t->inverse_horizontal[i] = 1.0f / std::hypot(t->row_forward[index / w],
+                                                 t->column_offset[index % w]);
+  }
   return t;
 }
 
@@ -147,9 +159,10 @@ void CameraRenderer::Render(const World& world, const TerrainMap& terrain,
       walk.highest = std::max(walk.highest, intervals[j].highest);
     }
   }
-  for (int band = 0; band * kBandRows < h; ++band) {
-    const int end_row = h - band * kBandRows;
-    FillBackground(world, terrain, std::max(0, end_row - kBandRows), end_row,
+  const int band_rows = tables_->band_rows;
+  for (int band = 0; band * band_rows < h; ++band) {
+    const int end_row = h - band * band_rows;
+    FillBackground(world, terrain, std::max(0, end_row - band_rows), end_row,
                    frame, parts.depth);
     if (parts.depth) {
       WalkBand<true>(band, frame);
@@ -198,50 +211,67 @@ void CameraRenderer::FillBackground(const World& world,
 
 template <bool kDepth>
 void CameraRenderer::WalkBand(int band, CameraFrame* frame) {
+  // Everything the loop reads is in locals: its byte stores to the labels
+  // may alias any object, which would make the compiler reload members.
   const float cam_h = static_cast<float>(camera().mount_height());
   const float depth_range = static_cast<float>(camera().depth_range());
-  uint8_t* labels = frame->labels.ptr<uint8_t>();
-  float* depth = kDepth ? frame->depth.ptr<float>() : nullptr;
-  const FanInterval* intervals = fan_.intervals().data();
+  uint8_t* const labels = frame->labels.ptr<uint8_t>();
+  float* const depth = kDepth ? frame->depth.ptr<float>() : nullptr;
+  const float* const inverse_horizontal = tables_->inverse_horizontal.data();
+  const FanInterval* const intervals = fan_.intervals().data();
   const int rays = fan_.rays();
-  const uint32_t* runs =
-      tables_->run_begin.data() + static_cast<size_t>(band) * rays;
+  const size_t first_run = static_cast<size_t>(band) * rays;
+  const uint32_t* const runs = tables_->run_begin.data() + first_run;
+  const CameraTables::RunSlopes* const run_slopes =
+      tables_->run_slopes.data() + first_run;
+  const BinPixel* const pixels = tables_->band_pixels.data();
+  BinWalk* const walks = walks_.data();
   for (int k = 0; k < rays; ++k) {
-    const BinPixel* pixel = tables_->band_pixels.data() + runs[k];
-    const BinPixel* const run_end = tables_->band_pixels.data() + runs[k + 1];
-    BinWalk& walk = walks_[k];
-    if (pixel == run_end || pixel->slope > walk.highest ||
-        run_end[-1].slope < walk.lowest) {
+    BinWalk& walk = walks[k];
+    if (runs[k] == runs[k + 1] || run_slopes[k].lowest > walk.highest ||
+        run_slopes[k].highest < walk.lowest) {
       // Over every interval, or under the ground in front of the first
       // (or no pixel here): the background.
       continue;
     }
+    const BinPixel* pixel = pixels + runs[k];
+    const BinPixel* const run_end = pixels + runs[k + 1];
     const uint32_t end = fan_.begin(k + 1);
     uint32_t j = pixel->slope < walk.slope ? fan_.begin(k) : walk.next;
 
     float last = walk.slope;
-    for (; pixel != run_end; ++pixel) {
-      const float slope = pixel->slope;
+    while (pixel != run_end) {
       // Every interval before j was passed over by a ray of a slope not
       // above this one, so this one passes over it too.
-      while (j < end && slope > intervals[j].highest) {
+      last = pixel->slope;
+      while (j < end && last > intervals[j].highest) {
         ++j;  // Over it.
       }
-      last = slope;
       if (j == end) {
         break;  // Over every interval: the background from here on.
       }
-      const FanInterval& in = intervals[j];
-      if (slope < in.lowest) {
-        continue;  // The ground comes first (and before every farther one).
+      // This pixel and the next ones up to the interval's highest slope
+      // stop at it (a copy: the byte stores below may alias it). In rising
+      // slope, the ground comes first (and before every farther interval),
+      // then the interval.
+      const FanInterval in = intervals[j];
+      while (pixel != run_end && pixel->slope < in.lowest) {
+        ++pixel;
       }
-      labels[pixel->index] = in.class_id;
-      if constexpr (kDepth) {
-        // The side at `enter`, or down onto the top at (H - h) / slope.
-        const float range =
-            slope <= in.side ? in.enter : (in.height - cam_h) / slope;
-        const float d = range * pixel->inverse_horizontal;
-        depth[pixel->index] = d <= depth_range ? d : 0.0f;
+      for (; pixel != run_end && pixel->slope <= in.highest; ++pixel) {
+        const uint32_t index = pixel->index;
+        labels[index] = in.class_id;
+        if constexpr (kDepth) {
+          // The side at `enter`, or down onto the top at (H - h) / slope.
+          const float slope = pixel->slope;
+          const float range =
+              slope <= in.side ? in.enter : (in.height - cam_h) / slope;
+          const float d = range * inverse_horizontal[pixel - pixels];
+          depth[index] = d <= depth_range ? d : 0.0f;
+        }
+      }
+      if (pixel == run_end) {
+        last = run_end[-1].slope;
       }
     }
     walk.next = j;
@@ -249,38 +279,71 @@ void CameraRenderer::WalkBand(int band, CameraFrame* frame) {
   }
 }
 
+namespace {
+
+// mask[i] = 255 where labels[i] is one of the four ids, else 0, then
+// flipped by `flip`: one pass that the compiler vectorises.
+void MaskOfFourIds(const uint8_t* labels, size_t n,
+                   const std::array<uint8_t, 4>& ids, uint8_t flip,
+                   uint8_t* mask) {
+  const uint8_t a = ids[0], b = ids[1], c = ids[2], d = ids[3];
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t l = labels[i];
+    const bool hit = (l == a) | (l == b) | (l == c) | (l == d);
+    mask[i] = static_cast<uint8_t>(-static_cast<uint8_t>(hit)) ^ flip;
+  }
+}
+
+}  // namespace
+
 void NavigabilityMask(const cv::Mat& labels, const NavigableTable& table,
                       cv::Mat* mask) {
-  // cv::LUT on bytes is a scalar loop in Debian's OpenCV (a tenth of a
-  // paper run's time); a scene has a few navigable classes, and one
-  // vectorised compare per class costs a fraction of it. The few classes
-  // that differ from the majority are compared, then the mask inverted if
-  // they were the non-navigable ones.
-  std::vector<uint8_t> navigable;
-  std::vector<uint8_t> blocked;
+  CV_Assert(labels.type() == CV_8U);
+  // cv::LUT on bytes is a scalar loop in Debian's OpenCV, and a compare
+  // per class a pass over the image each (with OpenCV's per-call trace
+  // overhead): together a tenth of a paper run. A scene has a few
+  // navigable classes, so the mask is one pass that compares each pixel
+  // with the (at most four) classes that differ from the majority, then
+  // flips it if those were the non-navigable ones.
+  std::array<uint8_t, 256> navigable, blocked;
+  size_t navigable_count = 0, blocked_count = 0;
   for (int i = 0; i < 256; ++i) {
-    (table[i] ? navigable : blocked).push_back(static_cast<uint8_t>(i));
-  }
-  const bool invert = blocked.size() < navigable.size();
-  const std::vector<uint8_t>& ids = invert ? blocked : navigable;
-  constexpr size_t kMaxCompares = 4;
-  if (ids.size() > kMaxCompares) {
-    cv::Mat lut(1, 256, CV_8U);
-    for (int i = 0; i < 256; ++i) {
-      lut.at<uint8_t>(i) = table[i] ? 255 : 0;
+    if (table[i]) {
+      navigable[navigable_count++] = static_cast<uint8_t>(i);
+    } else {
+      blocked[blocked_count++] = static_cast<uint8_t>(i);
     }
-    cv::LUT(labels, lut, *mask);
+  }
+  const bool flip = blocked_count < navigable_count;
+  const uint8_t* ids = flip ? blocked.data() : navigable.data();
+  const size_t count = flip ? blocked_count : navigable_count;
+  mask->create(labels.size(), CV_8U);
+  if (count > 4) {
+    for (int v = 0; v < labels.rows; ++v) {
+      const uint8_t* in = labels.ptr<uint8_t>(v);
+      uint8_t* out = mask->ptr<uint8_t>(v);
+      for (int u = 0; u < labels.cols; ++u) {
+        out[u] = table[in[u]] ? 255 : 0;
+      }
+    }
     return;
   }
-  mask->create(labels.size(), CV_8U);
-  mask->setTo(0);
-  cv::Mat hits;
-  for (uint8_t id : ids) {
-    cv::compare(labels, id, hits, cv::CMP_EQ);
-    cv::bitwise_or(*mask, hits, *mask);
+  if (count == 0) {
+    mask->setTo(flip ? 255 : 0);
+    return;
   }
-  if (invert) {
-    cv::bitwise_not(*mask, *mask);
+  // Repeating an id changes no comparison's outcome.
+  const std::array<uint8_t, 4> four{ids[0], ids[std::min<size_t>(1, count - 1)],
+                                    ids[std::min<size_t>(2, count - 1)],
+                                    ids[std::min<size_t>(3, count - 1)]};
+  const uint8_t flip_bits = flip ? 255 : 0;
+  if (labels.isContinuous() && mask->isContinuous()) {
+    MaskOfFourIds(labels.data, labels.total(), four, flip_bits, mask->data);
+    return;
+  }
+  for (int v = 0; v < labels.rows; ++v) {
+    MaskOfFourIds(labels.ptr<uint8_t>(v), labels.cols, four, flip_bits,
+                  mask->ptr<uint8_t>(v));
   }
 }
 

@@ -34,19 +34,28 @@ struct FrameParts {
 // (episodes, threads, VectorEnv environments): at 640 x 480 it is about
 // 5 MB and takes tens of milliseconds to build.
 struct CameraTables {
-  static constexpr int kBandRows = 8;
+  // About how many pixels a band has (its rows are band_rows). Measured
+  // (BM_CameraRender at 160 x 120 to 1280 x 960): 8-row bands at 640 x 480
+  // cost a third more than 64-row ones, since each (band, ray) run costs a
+  // start and most runs are a few pixels; beyond about 40k pixels the
+  // band's part of the frame leaves the second-level cache.
+  static constexpr int kBandPixels = 40960;
 
-  // A pixel of a bin: where it is in the image (row-major), its slope and
-  // 1 / the horizontal length of its ray direction (optical component 1),
-  // which turns horizontal distance into optical depth.
+  // A pixel of a bin: where it is in the image (row-major) and its slope.
   struct BinPixel {
     uint32_t index;
     float slope;
-    float inverse_horizontal;
+  };
+  // The least and the greatest slope of a run, so that the walk can pass a
+  // run that meets no interval without reading its pixels.
+  struct RunSlopes {
+    float lowest;
+    float highest;
   };
 
   CameraSpec spec;
   CameraModel camera;
+  int band_rows = 1;
   // Per row and per column: the ray direction in B is (row_forward[v],
   // -column_offset[u], row_down[v]) (optical component 1), from which
   // slope, depth and ground point follow.
@@ -58,6 +67,13 @@ struct CameraTables {
   // run_begin[b * rays + k + 1].
   std::vector<BinPixel> band_pixels;
   std::vector<uint32_t> run_begin;
+  std::vector<RunSlopes> run_slopes;  // Per run (0, 0 when empty).
+  // Per pixel, in band_pixels' order: 1 / the horizontal length of its ray
+  // direction (optical component 1), which turns horizontal distance into
+  // optical depth. Apart from band_pixels because only the pixels that see
+  // an obstacle in a depth frame read it: a mask-only frame streams 8 bytes
+  // a pixel instead of 12.
+  std::vector<float> inverse_horizontal;
   // The fan's rays: their azimuths and the steepest pixel ray of each bin.
   std::vector<double> ray_azimuth;
   std::vector<float> ray_max_slope;
@@ -76,8 +92,9 @@ std::shared_ptr<const CameraTables> MakeCameraTables(const CameraSpec& spec,
 // slope (height change per horizontal metre) and its ground distance are
 // constants, computed once (CameraTables). Each frame casts a fan of 2-D
 // rays (ObstacleFan), one per azimuth bin, collecting every obstacle
-// interval along it. The image is then made in bands of a few rows, bottom
-// up, so that what a band writes stays in the cache: the band starts as its
+// interval along it. The image is then made in bands of rows (about 40k
+// pixels each), bottom up, so that what a band writes stays in the cache:
+// the band starts as its
 // background (the ground, or the terrain class where the ray meets it,
 // below the horizon; the sky above); then each bin's pixels in the band,
 // in rising slope, walk the bin's intervals. A ray of a higher slope
@@ -101,7 +118,6 @@ class CameraRenderer {
 
  private:
   using BinPixel = CameraTables::BinPixel;
-  static constexpr int kBandRows = CameraTables::kBandRows;
 
   // Where a bin's walk of its intervals stands: the pointer and the slope
   // of the last pixel that moved it (a lower slope starts again).

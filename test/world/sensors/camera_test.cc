@@ -303,15 +303,20 @@ TEST(NavigabilityMask, IsTheTableAtEveryPixel) {
       table_of({1, 3, 200, 255}, false),     // Four: compares.
       table_of({0, 3, 9}, true),             // All but three: inverted.
       table_of({1, 2, 3, 4, 5, 6}, false)};  // Six: the lookup table.
-  for (size_t t = 0; t < tables.size(); ++t) {
-    const cv::Mat mask = NavigabilityMask(labels, tables[t]);
-    ASSERT_EQ(mask.type(), CV_8U);
-    ASSERT_EQ(mask.size(), labels.size());
-    for (int r = 0; r < labels.rows; ++r) {
-      for (int c = 0; c < labels.cols; ++c) {
-        const bool navigable = tables[t][labels.at<uint8_t>(r, c)];
-        ASSERT_EQ(mask.at<uint8_t>(r, c), navigable ? 255 : 0)
-            << "table " << t << " at (" << r << ", " << c << ")";
+  // The whole image, and a window of it whose rows are not contiguous.
+  const std::vector<cv::Mat> images = {labels, labels(cv::Rect(3, 2, 40, 30))};
+  for (const cv::Mat& image : images) {
+    for (size_t t = 0; t < tables.size(); ++t) {
+      const cv::Mat mask = NavigabilityMask(image, tables[t]);
+      ASSERT_EQ(mask.type(), CV_8U);
+      ASSERT_EQ(mask.size(), image.size());
+      for (int r = 0; r < image.rows; ++r) {
+        for (int c = 0; c < image.cols; ++c) {
+          const bool navigable = tables[t][image.at<uint8_t>(r, c)];
+          ASSERT_EQ(mask.at<uint8_t>(r, c), navigable ? 255 : 0)
+              << "table " << t << " at (" << r << ", " << c << ") of a "
+              << image.cols << " x " << image.rows << " image";
+        }
       }
     }
   }
