@@ -217,9 +217,13 @@ class Collector {
     Notify(false);
     // The report on disk follows the run (the journal holds the rest
     // between writes): the first episode at once, then at most twice a
-    // second, so large sweeps do not spend their time rewriting it.
-    if (result_->ran == 1 ||
-        Clock::now() - last_write_ > std::chrono::milliseconds(500)) {
+    // second and at most a twentieth of the time, since a write grows with
+    // the episodes done (and holds the lock every worker adds through), so
+    // large sweeps do not spend their time rewriting it.
+    const auto wait =
+        std::max<Clock::duration>(std::chrono::milliseconds(500),
+                                  20 * last_write_cost_);
+    if (result_->ran == 1 || Clock::now() - last_write_ > wait) {
       Write();
     }
   }
@@ -233,6 +237,7 @@ class Collector {
   }
 
   void Write() {
+    const auto start = Clock::now();
     Report r;
     context_["machine_speed_ms"] = MachineSpeedMs();
     r.context = context_;
@@ -240,6 +245,7 @@ class Collector {
     Summarize(&r);
     WriteReport(options_.out, r);
     last_write_ = Clock::now();
+    last_write_cost_ = last_write_ - start;
   }
 
   // The median of the fixed workload's times before each episode run now
@@ -264,6 +270,7 @@ class Collector {
   std::mutex mutex_;
   int successes_ = 0;
   Clock::time_point last_write_ = Clock::now();
+  Clock::duration last_write_cost_{};
 };
 
 }  // namespace

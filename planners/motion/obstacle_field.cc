@@ -23,11 +23,29 @@ PointObstacleField::PointObstacleField(std::vector<Vector2d> points,
   origin_ = lo;
   nx_ = static_cast<int>((hi.x() - lo.x()) / cell_) + 1;
   ny_ = static_cast<int>((hi.y() - lo.y()) / cell_) + 1;
-  cells_.resize(static_cast<size_t>(nx_) * ny_);
+  // The points by cell (a stable counting sort), and each cell's box.
+  const size_t cells = static_cast<size_t>(nx_) * ny_;
+  std::vector<uint32_t> cell_of(points_.size());
+  cell_begin_.assign(cells + 1, 0);
   for (size_t i = 0; i < points_.size(); ++i) {
     const int x = static_cast<int>((points_[i].x() - lo.x()) / cell_);
     const int y = static_cast<int>((points_[i].y() - lo.y()) / cell_);
-    cells_[static_cast<size_t>(y) * nx_ + x].push_back(static_cast<int>(i));
+    cell_of[i] = static_cast<uint32_t>(static_cast<size_t>(y) * nx_ + x);
+    ++cell_begin_[cell_of[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) {
+    cell_begin_[c + 1] += cell_begin_[c];
+  }
+  by_cell_.resize(points_.size());
+  cell_lo_.assign(cells, Vector2d::Zero());
+  cell_hi_.assign(cells, Vector2d::Zero());
+  std::vector<uint32_t> next(cell_begin_.begin(), cell_begin_.end() - 1);
+  for (size_t i = 0; i < points_.size(); ++i) {
+    const uint32_t c = cell_of[i];
+    const bool first = next[c] == cell_begin_[c];
+    cell_lo_[c] = first ? points_[i] : cell_lo_[c].cwiseMin(points_[i]);
+    cell_hi_[c] = first ? points_[i] : cell_hi_[c].cwiseMax(points_[i]);
+    by_cell_[next[c]++] = points_[i];
   }
 }
 
@@ -52,9 +70,10 @@ double PointObstacleField::Clearance(const FootprintPose& pose, double hx,
   double best = cap;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
-      for (int i : cells_[static_cast<size_t>(y) * nx_ + x]) {
-        best = std::min(
-            best, FootprintPointDistanceBelow(pose, hx, hy, points_[i], best));
+      const size_t c = static_cast<size_t>(y) * nx_ + x;
+      for (uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i) {
+        best =
+            std::min(best, FootprintPointDistance(pose, hx, hy, by_cell_[i]));
         if (best == 0.0) {
           return 0.0;
         }
@@ -109,7 +128,50 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   }
   Vector2d lo, hi;
   ArcBox(poses, std::hypot(hx, hy) + cap, &lo, &hi);
-  near_.clear();
+  GatherNearCells(lo, hi);
+  const double circumscribed = std::hypot(hx, hy);
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const Vector2d at(poses[k].x, poses[k].y);
+    double best = cap;
+    for (const uint32_t c : near_cells_) {
+      // A point farther from the centre than the circumscribed radius plus
+      // the best so far cannot be nearer to the footprint. The cell's box
+      // holds its points, so its gap from the centre is below every point's
+      // distance (rounding included: both are the same monotone arithmetic)
+      // and passing the cell passes only points that the test per point
+      // would pass.
+      const double reach = (circumscribed + best) * (circumscribed + best);
+      const Vector2d gap(
+          std::max({cell_lo_[c].x() - at.x(), at.x() - cell_hi_[c].x(), 0.0}),
+          std::max({cell_lo_[c].y() - at.y(), at.y() - cell_hi_[c].y(), 0.0}));
+      if (gap.squaredNorm() > reach) {
+        continue;
+      }
+      best = NearestUntilContact(
+          std::views::iota(cell_begin_[c], cell_begin_[c + 1]), best,
+          [&](uint32_t i, double so_far) {
+            return (by_cell_[i] - at).squaredNorm() >
+                   (circumscribed + so_far) * (circumscribed + so_far);
+          },
+          [&](uint32_t i, double so_far) {
+            return FootprintPointDistanceBelow(poses[k], hx, hy, by_cell_[i],
+                                               so_far);
+          });
+      if (best == 0.0) {
+        break;
+      }
+    }
+    (*out)[k] = best;
+    if (best == 0.0) {
+      return static_cast<int>(k);
+    }
+  }
+  return -1;
+}
+
+void PointObstacleField::GatherNearCells(const Vector2d& lo,
+                                         const Vector2d& hi) const {
+  near_cells_.clear();
   const int x0 =
       std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_)));
   const int x1 = std::min(
@@ -120,32 +182,12 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
       ny_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_)));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
-      for (int i : cells_[static_cast<size_t>(y) * nx_ + x]) {
-        near_.push_back(i);
+      const size_t c = static_cast<size_t>(y) * nx_ + x;
+      if (cell_begin_[c] < cell_begin_[c + 1]) {
+        near_cells_.push_back(static_cast<uint32_t>(c));
       }
     }
   }
-  const double circumscribed = std::hypot(hx, hy);
-  for (size_t k = 0; k < poses.size(); ++k) {
-    const Vector2d at(poses[k].x, poses[k].y);
-    const double best = NearestUntilContact(
-        near_, cap,
-        [&](int i, double so_far) {
-          // A point farther from the centre than the circumscribed radius
-          // plus the best so far cannot be nearer to the footprint.
-          return (points_[i] - at).squaredNorm() >
-                 (circumscribed + so_far) * (circumscribed + so_far);
-        },
-        [&](int i, double so_far) {
-          return FootprintPointDistanceBelow(poses[k], hx, hy, points_[i],
-                                             so_far);
-        });
-    (*out)[k] = best;
-    if (best == 0.0) {
-      return static_cast<int>(k);
-    }
-  }
-  return -1;
 }
 
 ShapeObstacleField::ShapeObstacleField(std::vector<Shape> shapes)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,8 +50,18 @@ class PointObstacleField : public ObstacleField {
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   int nx_ = 0;
   int ny_ = 0;
-  std::vector<std::vector<int>> cells_;
-  mutable std::vector<int> near_;  // Scratch for Clearances().
+  // The points by cell, cell c's being by_cell_[cell_begin_[c] ..
+  // cell_begin_[c + 1]) in their order in points_, and each cell's box of
+  // its points.
+  std::vector<Eigen::Vector2d> by_cell_;
+  std::vector<uint32_t> cell_begin_;
+  std::vector<Eigen::Vector2d> cell_lo_;
+  std::vector<Eigen::Vector2d> cell_hi_;
+
+  // Scratch for Clearances(): the non-empty cells in reach of the arc.
+  void GatherNearCells(const Eigen::Vector2d& lo,
+                       const Eigen::Vector2d& hi) const;
+  mutable std::vector<uint32_t> near_cells_;
 };
 
 // True obstacle geometry (circles and convex polygons).
