@@ -220,9 +220,8 @@ class Collector {
     // second and at most a twentieth of the time, since a write grows with
     // the episodes done (and holds the lock every worker adds through), so
     // large sweeps do not spend their time rewriting it.
-    const auto wait =
-        std::max<Clock::duration>(std::chrono::milliseconds(500),
-                                  20 * last_write_cost_);
+    const auto wait = std::max<Clock::duration>(std::chrono::milliseconds(500),
+                                                20 * last_write_cost_);
     if (result_->ran == 1 || Clock::now() - last_write_ > wait) {
       Write();
     }

@@ -111,7 +111,8 @@ double FootprintCircleDistance(const FootprintPose& pose, double hx, double hy,
 }
 
 double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
-                                const std::vector<Vector2d>& polygon) {
+                                const std::vector<Vector2d>& polygon,
+                                double bound) {
   // In the footprint's frame (on the stack for the usual few vertices:
   // this runs once per pose and polygon of every DWA arc).
   constexpr size_t kOnStack = 16;
@@ -130,12 +131,23 @@ double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
   // The rectangle's corners, CCW.
   const Vector2d rect[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
   double best = std::numeric_limits<double>::infinity();
+  // An edge whose box lies this far from the rectangle can neither cross
+  // it nor come nearer than the bound: the margin covers the rounding of
+  // the distances it would have given.
+  const double far = bound * (1.0 + 1e-12) + 1e-300;
   const size_t n = local.size();
   for (size_t i = 0; i < n; ++i) {
     const Vector2d& a = local[i];
     const Vector2d& b = local[(i + 1) % n];
     if (std::abs(a.x()) <= hx && std::abs(a.y()) <= hy) {
       return 0.0;  // A vertex inside the rectangle.
+    }
+    const double gap_x =
+        std::max(std::min(a.x(), b.x()) - hx, -hx - std::max(a.x(), b.x()));
+    const double gap_y =
+        std::max(std::min(a.y(), b.y()) - hy, -hy - std::max(a.y(), b.y()));
+    if (std::max(gap_x, gap_y) >= far) {
+      continue;
     }
     best = std::min(best, RectPointDistance(hx, hy, a));
     for (int k = 0; k < 4; ++k) {
@@ -152,11 +164,11 @@ double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
 }
 
 double FootprintShapeDistance(const FootprintPose& pose, double hx, double hy,
-                              const Shape& shape) {
+                              const Shape& shape, double bound) {
   return shape.is_circle()
              ? FootprintCircleDistance(pose, hx, hy, shape.center(),
                                        shape.radius())
-             : FootprintPolygonDistance(pose, hx, hy, shape.outline());
+             : FootprintPolygonDistance(pose, hx, hy, shape.outline(), bound);
 }
 
 }  // namespace povbench::motion

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,10 +41,16 @@ double FootprintPointDistanceBelow(const FootprintPose& pose, double hx,
                                    double bound);
 double FootprintCircleDistance(const FootprintPose& pose, double hx, double hy,
                                const Eigen::Vector2d& center, double radius);
-double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
-                                const std::vector<Eigen::Vector2d>& polygon);
+// With a `bound`: the distance where it is below the bound, else some value
+// not below it (std::min(bound, this) is std::min(bound, the distance)); it
+// passes the edges that lie clearly beyond the bound.
+double FootprintPolygonDistance(
+    const FootprintPose& pose, double hx, double hy,
+    const std::vector<Eigen::Vector2d>& polygon,
+    double bound = std::numeric_limits<double>::infinity());
 // The one of the two above that the shape's kind calls for.
-double FootprintShapeDistance(const FootprintPose& pose, double hx, double hy,
-                              const Shape& shape);
+double FootprintShapeDistance(
+    const FootprintPose& pose, double hx, double hy, const Shape& shape,
+    double bound = std::numeric_limits<double>::infinity());
 
 }  // namespace povbench::motion

@@ -194,6 +194,16 @@ ShapeObstacleField::ShapeObstacleField(std::vector<Shape> shapes)
     : shapes_(std::move(shapes)) {
   for (const Shape& s : shapes_) {
     bounds_.push_back(s.BoundingCircle());
+    Box box{bounds_.back().center - Vector2d::Constant(bounds_.back().radius),
+            bounds_.back().center + Vector2d::Constant(bounds_.back().radius)};
+    if (!s.is_circle() && !s.outline().empty()) {
+      box = {s.outline().front(), s.outline().front()};
+      for (const Vector2d& p : s.outline()) {
+        box.lo = box.lo.cwiseMin(p);
+        box.hi = box.hi.cwiseMax(p);
+      }
+    }
+    boxes_.push_back(box);
   }
 }
 
@@ -223,10 +233,9 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   ArcBox(poses, circumscribed + cap, &lo, &hi);
   near_.clear();
   for (size_t i = 0; i < shapes_.size(); ++i) {
-    const Vector2d& c = bounds_[i].center;
-    const double r = bounds_[i].radius;
-    if (c.x() + r >= lo.x() && c.x() - r <= hi.x() && c.y() + r >= lo.y() &&
-        c.y() - r <= hi.y()) {
+    const Box& b = boxes_[i];
+    if (b.hi.x() >= lo.x() && b.lo.x() <= hi.x() && b.hi.y() >= lo.y() &&
+        b.lo.y() <= hi.y()) {
       near_.push_back(static_cast<int>(i));
     }
   }
@@ -235,14 +244,20 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
     const double best = NearestUntilContact(
         near_, cap,
         [&](int i, double so_far) {
-          // The bounding circles give a lower bound; skip what cannot be
-          // nearer.
-          return (bounds_[i].center - at).norm() - bounds_[i].radius -
+          // The bounding circle and box each give a lower bound of the
+          // distance from the centre (the box the tighter one for a long
+          // wall); skip what cannot be nearer.
+          const Box& b = boxes_[i];
+          const Vector2d gap(
+              std::max({b.lo.x() - at.x(), at.x() - b.hi.x(), 0.0}),
+              std::max({b.lo.y() - at.y(), at.y() - b.hi.y(), 0.0}));
+          return std::max((bounds_[i].center - at).norm() - bounds_[i].radius,
+                          gap.norm()) -
                      circumscribed >=
                  so_far;
         },
-        [&](int i, double) {
-          return FootprintShapeDistance(poses[k], hx, hy, shapes_[i]);
+        [&](int i, double so_far) {
+          return FootprintShapeDistance(poses[k], hx, hy, shapes_[i], so_far);
         });
     (*out)[k] = best;
     if (best == 0.0) {

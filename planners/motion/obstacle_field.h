@@ -77,7 +77,12 @@ class ShapeObstacleField : public ObstacleField {
 
  private:
   std::vector<Shape> shapes_;
+  struct Box {
+    Eigen::Vector2d lo;
+    Eigen::Vector2d hi;
+  };
   std::vector<Shape::Circle> bounds_;  // Bounding circles, for pruning.
+  std::vector<Box> boxes_;             // And boxes.
   mutable std::vector<int> near_;      // Scratch for Clearances().
 };
 
