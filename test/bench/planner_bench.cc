@@ -1,6 +1,11 @@
 // BM_PovNavAct/640x480 and BM_IdwaAct/640x480: one planner action on
 // frames recorded in env3 and env5 (pair starts, facing the goal), with the
-// default parameters; and POVNav's stages alone, for their shares.
+// default parameters; .../size/WxH the same at other image sizes (the cost
+// curve); and POVNav's stages alone, for their shares.
+#include <map>
+#include <string>
+#include <utility>
+
 #include <benchmark/benchmark.h>
 
 #include "planners/povnav/free_space.h"
@@ -19,9 +24,24 @@ const RecordedFrames& Frames() {
   return frames;
 }
 
-void PlannerAct(benchmark::State& state, const std::string& type,
-                const nlohmann::json& params) {
-  const RecordedFrames& rec = Frames();
+// The image sizes of the cost curve (scripts/cost_curves).
+constexpr std::pair<int, int> kSweepSizes[] = {
+    {160, 120}, {320, 240}, {640, 480}, {960, 720}, {1280, 960}};
+
+// Frames at every sweep size, recorded once (immutable after).
+const RecordedFrames& FramesAt(int width, int height) {
+  static const std::map<std::pair<int, int>, RecordedFrames> sweep = [] {
+    std::map<std::pair<int, int>, RecordedFrames> frames;
+    for (const auto& [w, h] : kSweepSizes) {
+      frames.emplace(std::pair{w, h}, RecordFrames({"env3", "env5"}, 16, w, h));
+    }
+    return frames;
+  }();
+  return sweep.at({width, height});
+}
+
+void PlannerActOn(benchmark::State& state, const RecordedFrames& rec,
+                  const std::string& type, const nlohmann::json& params) {
   const PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   const PlannerInfo& info = registry.Get(type, "bench", "type");
   const PlannerContext context{rec.camera, rec.robot, 0.1};
@@ -40,6 +60,17 @@ void PlannerAct(benchmark::State& state, const std::string& type,
     ++i;
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+void PlannerAct(benchmark::State& state, const std::string& type,
+                const nlohmann::json& params) {
+  PlannerActOn(state, Frames(), type, params);
+}
+
+// The action against image size, with the default parameters.
+void PlannerActAtSize(benchmark::State& state, const std::string& type,
+                      int width, int height) {
+  PlannerActOn(state, FramesAt(width, height), type, nlohmann::json::object());
 }
 
 void StageHorizon(benchmark::State& state) {
@@ -113,6 +144,16 @@ const bool kRegistered = [] {
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_PovNavStage/objectives_pareto", StagePareto)
       ->Unit(benchmark::kMicrosecond);
+  for (const auto& [w, h] : kSweepSizes) {
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    for (const auto& [name, type] :
+         {std::pair{"BM_PovNavAct", "povnav"}, {"BM_IdwaAct", "idwa"}}) {
+      benchmark::RegisterBenchmark(
+          (std::string(name) + "/size/" + size).c_str(), PlannerActAtSize,
+          std::string(type), w, h)
+          ->Unit(benchmark::kMicrosecond);
+    }
+  }
   return true;
 }();
 

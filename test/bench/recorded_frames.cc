@@ -5,13 +5,19 @@
 
 namespace povbench {
 
-RecordedFrames RecordFrames(const std::vector<std::string>& envs, int per_env) {
+RecordedFrames RecordFrames(const std::vector<std::string>& envs, int per_env,
+                            int width, int height) {
   RecordedFrames out;
   for (const std::string& env : envs) {
     BenchScene scene = LoadBenchScene(env, per_env);
-    out.camera = CameraModel(scene.scenario.camera);
+    CameraSpec spec = scene.scenario.camera;
+    if (width > 0 && height > 0) {
+      spec.width = width;
+      spec.height = height;
+    }
+    out.camera = CameraModel(spec);
     out.robot = scene.scenario.robot;
-    CameraRenderer renderer(scene.scenario.camera);
+    CameraRenderer renderer(spec);
     for (size_t i = 0; i < scene.worlds.size(); ++i) {
       CameraFrame frame;
       renderer.Render(*scene.worlds[i], *scene.terrain, &frame);

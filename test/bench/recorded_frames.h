@@ -26,8 +26,10 @@ struct RecordedFrames {
   std::vector<RecordedFrame> frames;
 };
 
+// `width` and `height` 0 keep the scenarios' camera size; others change
+// only the image size (the field of view stays).
 RecordedFrames RecordFrames(const std::vector<std::string>& envs,
-                            int per_env = 16);
+                            int per_env = 16, int width = 0, int height = 0);
 
 // An observation of frame i (the views are shared, not copied).
 Observation ObservationOf(const RecordedFrames& recorded, size_t i);
