@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <future>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -244,9 +246,16 @@ std::set<std::string> CommonSuccesses(const std::vector<std::string>& planners,
   return common;
 }
 
-void SummarizeGroup(const std::string& group,
-                    const std::vector<std::string>& planners,
-                    const ByPlanner& per_planner, Report* report) {
+// A group's rows and comparisons.
+struct GroupSummary {
+  std::vector<SummaryRow> rows;
+  std::vector<Comparison> comparisons;
+};
+
+GroupSummary SummarizeGroup(const std::string& group,
+                            const std::vector<std::string>& planners,
+                            const ByPlanner& per_planner) {
+  GroupSummary out;
   const std::set<std::string> common = CommonSuccesses(planners, per_planner);
   for (const std::string& planner : planners) {
     const auto it = per_planner.find(planner);
@@ -257,18 +266,19 @@ void SummarizeGroup(const std::string& group,
     for (const auto& [pair, e] : it->second) {
       episodes.push_back(e);
     }
-    report->summary.push_back(SummarizeRow(group, planner, episodes, common));
+    out.rows.push_back(SummarizeRow(group, planner, episodes, common));
   }
   for (size_t i = 0; i < planners.size(); ++i) {
     for (size_t j = i + 1; j < planners.size(); ++j) {
       const auto a = per_planner.find(planners[i]);
       const auto b = per_planner.find(planners[j]);
       if (a != per_planner.end() && b != per_planner.end()) {
-        report->comparisons.push_back(
+        out.comparisons.push_back(
             Compare(group, planners[i], planners[j], a->second, b->second));
       }
     }
   }
+  return out;
 }
 
 }  // namespace
@@ -321,10 +331,35 @@ void Summarize(Report* report) {
   if (scenarios.size() > 1) {
     groups.push_back("all");
   }
+  // The groups are independent (each row's bootstrap is seeded by its
+  // names), and "all" is as much work as the rest together: it is
+  // summarised on a thread of its own beside the others, and the results
+  // are joined in the groups' order, so they are the same either way.
+  std::vector<const ByPlanner*> of_group;
+  for (const std::string& group : groups) {
+    of_group.push_back(&by[group]);  // Before any thread reads `by`.
+  }
+  std::vector<GroupSummary> parts(groups.size());
+  auto summarize = [&](size_t g) {
+    parts[g] = SummarizeGroup(groups[g], planners, *of_group[g]);
+  };
+  std::future<void> all;  // Destroyed (so waited for) before `parts`.
+  if (!groups.empty() && groups.back() == "all") {
+    all = std::async(std::launch::async, summarize, groups.size() - 1);
+  }
+  for (size_t g = 0; g + (all.valid() ? 1 : 0) < groups.size(); ++g) {
+    summarize(g);
+  }
+  if (all.valid()) {
+    all.get();
+  }
   report->summary.clear();
   report->comparisons.clear();
-  for (const std::string& group : groups) {
-    SummarizeGroup(group, planners, by[group], report);
+  for (GroupSummary& part : parts) {
+    std::move(part.rows.begin(), part.rows.end(),
+              std::back_inserter(report->summary));
+    std::move(part.comparisons.begin(), part.comparisons.end(),
+              std::back_inserter(report->comparisons));
   }
 }
 
