@@ -343,14 +343,17 @@ void Summarize(Report* report) {
   auto summarize = [&](size_t g) {
     parts[g] = SummarizeGroup(groups[g], planners, *of_group[g]);
   };
+  // "all", when there is one, is the last group.
+  const bool has_all = !groups.empty() && groups.back() == "all";
+  const size_t scenario_groups = groups.size() - (has_all ? 1 : 0);
   std::future<void> all;  // Destroyed (so waited for) before `parts`.
-  if (!groups.empty() && groups.back() == "all") {
-    all = std::async(std::launch::async, summarize, groups.size() - 1);
+  if (has_all) {
+    all = std::async(std::launch::async, summarize, scenario_groups);
   }
-  for (size_t g = 0; g + (all.valid() ? 1 : 0) < groups.size(); ++g) {
+  for (size_t g = 0; g < scenario_groups; ++g) {
     summarize(g);
   }
-  if (all.valid()) {
+  if (has_all) {
     all.get();
   }
   report->summary.clear();

@@ -69,13 +69,10 @@ const bool kRegistered = [] {
                                640, 480)
       ->Unit(benchmark::kMillisecond);
   // The cost curve against image size (scripts/cost_curves).
-  for (const auto& [w, h] :
-       {std::pair{160, 120}, {320, 240}, {640, 480}, {960, 720}, {1280, 960}}) {
+  for (const auto& [w, h] : kImageSweepSizes) {
     benchmark::RegisterBenchmark(
-        ("BM_CameraRender/size/" + std::to_string(w) + "x" + std::to_string(h))
-            .c_str(),
-        RenderFrames, std::vector<std::string>{"env3", "env5"}, FrameParts{}, w,
-        h)
+        ("BM_CameraRender/size/" + ImageSizeName(w, h)).c_str(), RenderFrames,
+        std::vector<std::string>{"env3", "env5"}, FrameParts{}, w, h)
         ->Unit(benchmark::kMillisecond);
   }
   return true;

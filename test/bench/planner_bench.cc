@@ -14,6 +14,7 @@
 #include "planners/povnav/pog.h"
 #include "planners/registry/registry.h"
 #include "planners/vision/horizon.h"
+#include "test/bench/bench_scenes.h"
 #include "test/bench/recorded_frames.h"
 
 namespace povbench {
@@ -24,15 +25,11 @@ const RecordedFrames& Frames() {
   return frames;
 }
 
-// The image sizes of the cost curve (scripts/cost_curves).
-constexpr std::pair<int, int> kSweepSizes[] = {
-    {160, 120}, {320, 240}, {640, 480}, {960, 720}, {1280, 960}};
-
 // Frames at every sweep size, recorded once (immutable after).
 const RecordedFrames& FramesAt(int width, int height) {
   static const std::map<std::pair<int, int>, RecordedFrames> sweep = [] {
     std::map<std::pair<int, int>, RecordedFrames> frames;
-    for (const auto& [w, h] : kSweepSizes) {
+    for (const auto& [w, h] : kImageSweepSizes) {
       frames.emplace(std::pair{w, h}, RecordFrames({"env3", "env5"}, 16, w, h));
     }
     return frames;
@@ -144,8 +141,8 @@ const bool kRegistered = [] {
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_PovNavStage/objectives_pareto", StagePareto)
       ->Unit(benchmark::kMicrosecond);
-  for (const auto& [w, h] : kSweepSizes) {
-    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  for (const auto& [w, h] : kImageSweepSizes) {
+    const std::string size = ImageSizeName(w, h);
     for (const auto& [name, type] :
          {std::pair{"BM_PovNavAct", "povnav"}, {"BM_IdwaAct", "idwa"}}) {
       benchmark::RegisterBenchmark(
