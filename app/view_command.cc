@@ -14,6 +14,7 @@
 #include "world/scenario/scenario.h"
 #include "world/sensors/camera_renderer.h"
 #include "world/sensors/laser_scanner.h"
+#include "world/sensors/navigability_mask.h"
 #include "world/sim/pairs.h"
 #include "world/sim/shortest_path.h"
 #include "world/sim/terrain_map.h"

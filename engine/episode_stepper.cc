@@ -51,6 +51,7 @@ EpisodeStepper::EpisodeStepper(const EpisodeSetup& setup,
       odometry_(setup.odometry, start_, setup.pair.goal, &rng_),
       segmentation_(setup.segmentation, scenario_.navigable,
                     scenario_.ground_class),
+      masker_(scenario_.navigable),
       needs_(needs),
       camera_(scenario_.camera),
       control_dt_(1.0 / scenario_.robot.control_rate),
@@ -119,7 +120,7 @@ void EpisodeStepper::Sense() {
     const cv::Mat& labels = segmentation_.Apply(frame_.labels, &rng_);
     obs_.labels = needs_.labels ? labels : cv::Mat();
     if (needs_.mask) {
-      NavigabilityMask(labels, scenario_.navigable, &obs_.mask);
+      masker_.Apply(labels, &obs_.mask);
     }
     obs_.depth = needs_.depth ? frame_.depth : cv::Mat();
   }

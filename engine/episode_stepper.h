@@ -8,6 +8,7 @@
 
 #include "engine/episode.h"
 #include "engine/episode_meter.h"
+#include "world/sensors/navigability_mask.h"
 #include "world/sim/world.h"
 
 namespace povbench {
@@ -77,6 +78,7 @@ class EpisodeStepper {
   Rng rng_;
   Odometry odometry_;
   SegmentationModel segmentation_;
+  const NavigabilityMasker masker_;
   const PlannerNeeds needs_;
   const CameraModel camera_;
   const double control_dt_;

@@ -8,6 +8,7 @@
 #include "common/random.h"
 #include "render/map_render.h"
 #include "render/planning_render.h"
+#include "world/sensors/navigability_mask.h"
 
 namespace povbench {
 

@@ -24,6 +24,7 @@ add_library(povbench_world
   scenario/scenario_readers.cc
   scenario/semantic_classes.cc
   sensors/camera_renderer.cc
+  sensors/navigability_mask.cc
   sensors/laser_scanner.cc
   sensors/obstacle_fan.cc
   sensors/odometry.cc

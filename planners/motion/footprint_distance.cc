@@ -28,9 +28,18 @@ Vector2d ToFootprint(const FootprintPose& pose, const Vector2d& p) {
   return {c * dx + s * dy, -s * dx + c * dy};
 }
 
+// How far a point in the footprint's frame lies beyond the rectangle of
+// half extents (hx, hy) along each axis (0 within its extent).
+struct RectGaps {
+  RectGaps(double hx, double hy, const Vector2d& local)
+      : dx(std::max(std::abs(local.x()) - hx, 0.0)),
+        dy(std::max(std::abs(local.y()) - hy, 0.0)) {}
+  double dx;
+  double dy;
+};
+
 double RectPointDistance(double hx, double hy, const Vector2d& local) {
-  const double dx = std::max(std::abs(local.x()) - hx, 0.0);
-  const double dy = std::max(std::abs(local.y()) - hy, 0.0);
+  const auto [dx, dy] = RectGaps(hx, hy, local);
   // hypot(d, 0) is exactly d: most points lie beside or ahead of the
   // rectangle, and hypot is slow.
   if (dx == 0.0) {
@@ -85,11 +94,9 @@ double FootprintPointDistance(const FootprintPose& pose, double hx, double hy,
 double FootprintPointDistanceBelow(const FootprintPose& pose, double hx,
                                    double hy, const Vector2d& point,
                                    double bound) {
-  const Vector2d local = ToFootprint(pose, point);
   // hypot(dx, dy) >= max(dx, dy), rounding included (it is monotone and
   // exact on an axis).
-  const double dx = std::max(std::abs(local.x()) - hx, 0.0);
-  const double dy = std::max(std::abs(local.y()) - hy, 0.0);
+  const auto [dx, dy] = RectGaps(hx, hy, ToFootprint(pose, point));
   if (std::max(dx, dy) >= bound) {
     return bound;
   }

@@ -57,19 +57,11 @@ double PointObstacleField::Clearance(const FootprintPose& pose, double hx,
   // Points farther than circumscribed radius + cap from the centre cannot
   // be nearer than cap to the footprint.
   const double reach = std::hypot(hx, hy) + cap;
-  const int x0 = std::max(
-      0, static_cast<int>(std::floor((pose.x - reach - origin_.x()) / cell_)));
-  const int x1 = std::min(
-      nx_ - 1,
-      static_cast<int>(std::floor((pose.x + reach - origin_.x()) / cell_)));
-  const int y0 = std::max(
-      0, static_cast<int>(std::floor((pose.y - reach - origin_.y()) / cell_)));
-  const int y1 = std::min(
-      ny_ - 1,
-      static_cast<int>(std::floor((pose.y + reach - origin_.y()) / cell_)));
+  const CellRange cells = CellsOf(Vector2d(pose.x - reach, pose.y - reach),
+                                  Vector2d(pose.x + reach, pose.y + reach));
   double best = cap;
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
+  for (int y = cells.y0; y <= cells.y1; ++y) {
+    for (int x = cells.x0; x <= cells.x1; ++x) {
       const size_t c = static_cast<size_t>(y) * nx_ + x;
       for (uint32_t i = cell_begin_[c]; i < cell_begin_[c + 1]; ++i) {
         best =
@@ -101,21 +93,78 @@ void ArcBox(const std::vector<FootprintPose>& poses, double reach, Vector2d* lo,
 // The least of `best` and the distances of the candidates `ids`, stopping
 // at the first contact (0): `skip(i, best)` tells a candidate that cannot
 // be nearer than the best so far, `distance(i, best)` measures one (or
-// returns a value not below `best` when it cannot beat it).
-template <typename Ids, typename Skip, typename Distance>
+// returns a value not below `best` when it cannot beat it). `*nearest`
+// becomes the candidate that gave the least, when one did.
+template <typename Ids, typename Skip, typename Distance, typename Id>
 double NearestUntilContact(const Ids& ids, double best, Skip skip,
-                           Distance distance) {
+                           Distance distance, Id* nearest) {
   for (const auto i : ids) {
     if (skip(i, best)) {
       continue;
     }
-    best = std::min(best, distance(i, best));
+    const double d = distance(i, best);
+    if (d < best) {
+      best = d;
+      *nearest = i;
+    }
     if (best == 0.0) {
       break;
     }
   }
   return best;
 }
+
+// Along an arc the nearest obstacle of one pose is most often the nearest
+// of the next, and the nearest of the same pose on the arc measured before
+// (a DWA's arcs come in neighbouring commands). Each pose measures those
+// two first: its bound then starts near its final value, and the tests
+// that follow pass most of the rest. The least is the same whatever the
+// order the candidates are measured in, so the answer does not change.
+template <typename Id>
+class WarmStart {
+ public:
+  static constexpr Id kNone = static_cast<Id>(-1);
+
+  // `by_pose` holds the nearest of each pose of the arc measured before
+  // (kNone where there is none), and is updated for the next arc.
+  WarmStart(size_t poses, std::vector<Id>* by_pose) : by_pose_(by_pose) {
+    if (by_pose_->size() < poses) {
+      by_pose_->resize(poses, kNone);
+    }
+  }
+
+  // The bound pose k starts from: `cap`, or the least below it of the
+  // hints' distances, measured by `distance(i, bound)`.
+  template <typename Distance>
+  double Begin(size_t k, double cap, Distance distance) {
+    pose_ = k;
+    nearest = kNone;
+    double best = cap;
+    for (const Id hint : {previous_, (*by_pose_)[k]}) {
+      if (hint == kNone || hint == nearest) {
+        continue;
+      }
+      const double d = distance(hint, best);
+      if (d < best) {
+        best = d;
+        nearest = hint;
+      }
+    }
+    return best;
+  }
+  // After pose k: `nearest` is its nearest (kNone when none below cap).
+  void End() {
+    previous_ = nearest;
+    (*by_pose_)[pose_] = nearest;
+  }
+
+  Id nearest = kNone;  // This pose's nearest so far.
+
+ private:
+  std::vector<Id>* by_pose_;
+  Id previous_ = kNone;  // The previous pose's nearest.
+  size_t pose_ = 0;
+};
 
 }  // namespace
 
@@ -130,9 +179,13 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   ArcBox(poses, std::hypot(hx, hy) + cap, &lo, &hi);
   GatherNearCells(lo, hi);
   const double circumscribed = std::hypot(hx, hy);
+  WarmStart<uint32_t> warm(poses.size(), &nearest_by_pose_);
   for (size_t k = 0; k < poses.size(); ++k) {
     const Vector2d at(poses[k].x, poses[k].y);
-    double best = cap;
+    auto distance = [&](uint32_t i, double so_far) {
+      return FootprintPointDistanceBelow(poses[k], hx, hy, by_cell_[i], so_far);
+    };
+    double best = warm.Begin(k, cap, distance);
     for (const uint32_t c : near_cells_) {
       // A point farther from the centre than the circumscribed radius plus
       // the best so far cannot be nearer to the footprint. The cell's box
@@ -153,14 +206,12 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
             return (by_cell_[i] - at).squaredNorm() >
                    (circumscribed + so_far) * (circumscribed + so_far);
           },
-          [&](uint32_t i, double so_far) {
-            return FootprintPointDistanceBelow(poses[k], hx, hy, by_cell_[i],
-                                               so_far);
-          });
+          distance, &warm.nearest);
       if (best == 0.0) {
         break;
       }
     }
+    warm.End();
     (*out)[k] = best;
     if (best == 0.0) {
       return static_cast<int>(k);
@@ -169,19 +220,23 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   return -1;
 }
 
+PointObstacleField::CellRange PointObstacleField::CellsOf(
+    const Vector2d& lo, const Vector2d& hi) const {
+  auto cell = [&](double at, double origin) {
+    return static_cast<int>(std::floor((at - origin) / cell_));
+  };
+  return {std::max(0, cell(lo.x(), origin_.x())),
+          std::min(nx_ - 1, cell(hi.x(), origin_.x())),
+          std::max(0, cell(lo.y(), origin_.y())),
+          std::min(ny_ - 1, cell(hi.y(), origin_.y()))};
+}
+
 void PointObstacleField::GatherNearCells(const Vector2d& lo,
                                          const Vector2d& hi) const {
   near_cells_.clear();
-  const int x0 =
-      std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_)));
-  const int x1 = std::min(
-      nx_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_)));
-  const int y0 =
-      std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_)));
-  const int y1 = std::min(
-      ny_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_)));
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
+  const CellRange cells = CellsOf(lo, hi);
+  for (int y = cells.y0; y <= cells.y1; ++y) {
+    for (int x = cells.x0; x <= cells.x1; ++x) {
       const size_t c = static_cast<size_t>(y) * nx_ + x;
       if (cell_begin_[c] < cell_begin_[c + 1]) {
         near_cells_.push_back(static_cast<uint32_t>(c));
@@ -195,9 +250,10 @@ ShapeObstacleField::ShapeObstacleField(std::vector<Shape> shapes)
   for (const Shape& s : shapes_) {
     bounds_.push_back(s.BoundingCircle());
     Box box{bounds_.back().center - Vector2d::Constant(bounds_.back().radius),
-            bounds_.back().center + Vector2d::Constant(bounds_.back().radius)};
+            bounds_.back().center + Vector2d::Constant(bounds_.back().radius),
+            false};
     if (!s.is_circle() && !s.outline().empty()) {
-      box = {s.outline().front(), s.outline().front()};
+      box = {s.outline().front(), s.outline().front(), true};
       for (const Vector2d& p : s.outline()) {
         box.lo = box.lo.cwiseMin(p);
         box.hi = box.hi.cwiseMax(p);
@@ -211,6 +267,7 @@ double ShapeObstacleField::Clearance(const FootprintPose& pose, double hx,
                                      double hy, double cap) const {
   const double reach = std::hypot(hx, hy) + cap;
   const Vector2d at(pose.x, pose.y);
+  size_t nearest = 0;
   return NearestUntilContact(
       std::views::iota(size_t{0}, shapes_.size()), cap,
       [&](size_t i, double) {
@@ -218,7 +275,8 @@ double ShapeObstacleField::Clearance(const FootprintPose& pose, double hx,
       },
       [&](size_t i, double) {
         return FootprintShapeDistance(pose, hx, hy, shapes_[i]);
-      });
+      },
+      &nearest);
 }
 
 int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
@@ -239,26 +297,35 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
       near_.push_back(static_cast<int>(i));
     }
   }
+  WarmStart<int> warm(poses.size(), &nearest_by_pose_);
   for (size_t k = 0; k < poses.size(); ++k) {
     const Vector2d at(poses[k].x, poses[k].y);
+    auto distance = [&](int i, double so_far) {
+      return FootprintShapeDistance(poses[k], hx, hy, shapes_[i], so_far);
+    };
     const double best = NearestUntilContact(
-        near_, cap,
+        near_, warm.Begin(k, cap, distance),
         [&](int i, double so_far) {
-          // The bounding circle and box each give a lower bound of the
-          // distance from the centre (the box the tighter one for a long
-          // wall); skip what cannot be nearer.
+          // The bounding circle gives a lower bound of the distance from
+          // the centre; so does a polygon's box, the tighter one for a
+          // long wall. A circle's box is never tighter than its circle, so
+          // a circle takes the one square root.
+          if ((bounds_[i].center - at).norm() - bounds_[i].radius -
+                  circumscribed >=
+              so_far) {
+            return true;
+          }
           const Box& b = boxes_[i];
+          if (!b.of_polygon) {
+            return false;
+          }
           const Vector2d gap(
               std::max({b.lo.x() - at.x(), at.x() - b.hi.x(), 0.0}),
               std::max({b.lo.y() - at.y(), at.y() - b.hi.y(), 0.0}));
-          return std::max((bounds_[i].center - at).norm() - bounds_[i].radius,
-                          gap.norm()) -
-                     circumscribed >=
-                 so_far;
+          return gap.norm() - circumscribed >= so_far;
         },
-        [&](int i, double so_far) {
-          return FootprintShapeDistance(poses[k], hx, hy, shapes_[i], so_far);
-        });
+        distance, &warm.nearest);
+    warm.End();
     (*out)[k] = best;
     if (best == 0.0) {
       return static_cast<int>(k);

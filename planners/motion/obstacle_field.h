@@ -58,10 +58,18 @@ class PointObstacleField : public ObstacleField {
   std::vector<Eigen::Vector2d> cell_lo_;
   std::vector<Eigen::Vector2d> cell_hi_;
 
+  // The cells that hold points of the box [lo, hi], clamped to the grid.
+  struct CellRange {
+    int x0, x1, y0, y1;
+  };
+  CellRange CellsOf(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const;
+
   // Scratch for Clearances(): the non-empty cells in reach of the arc.
   void GatherNearCells(const Eigen::Vector2d& lo,
                        const Eigen::Vector2d& hi) const;
   mutable std::vector<uint32_t> near_cells_;
+  // The nearest point (index in by_cell_) of each pose of the last arc.
+  mutable std::vector<uint32_t> nearest_by_pose_;
 };
 
 // True obstacle geometry (circles and convex polygons).
@@ -80,10 +88,13 @@ class ShapeObstacleField : public ObstacleField {
   struct Box {
     Eigen::Vector2d lo;
     Eigen::Vector2d hi;
+    bool of_polygon;  // Else the circle's box, never tighter than it.
   };
   std::vector<Shape::Circle> bounds_;  // Bounding circles, for pruning.
   std::vector<Box> boxes_;             // And boxes.
   mutable std::vector<int> near_;      // Scratch for Clearances().
+  // The nearest shape of each pose of the last arc.
+  mutable std::vector<int> nearest_by_pose_;
 };
 
 }  // namespace povbench::motion

@@ -7,6 +7,7 @@
 
 #include "test/bench/bench_scenes.h"
 #include "world/sensors/camera_renderer.h"
+#include "world/sensors/navigability_mask.h"
 
 namespace povbench {
 namespace {
@@ -40,9 +41,10 @@ void MaskFrames(benchmark::State& state) {
   CameraRenderer renderer{scene.scenario.camera};
   CameraFrame frame;
   renderer.Render(*scene.worlds[0], *scene.terrain, &frame, {.depth = false});
+  const NavigabilityMasker masker(scene.scenario.navigable);
   cv::Mat mask;
   for (auto _ : state) {
-    NavigabilityMask(frame.labels, scene.scenario.navigable, &mask);
+    masker.Apply(frame.labels, &mask);
     benchmark::DoNotOptimize(mask.data);
   }
   state.SetItemsProcessed(state.iterations());

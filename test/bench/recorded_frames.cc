@@ -2,6 +2,7 @@
 
 #include "test/bench/bench_scenes.h"
 #include "world/sensors/camera_renderer.h"
+#include "world/sensors/navigability_mask.h"
 
 namespace povbench {
 

@@ -139,9 +139,4 @@ class CameraRenderer {
   std::vector<BinWalk> walks_;  // Per fan ray, per frame.
 };
 
-// The navigability mask (255 navigable, 0 not) of a label image.
-cv::Mat NavigabilityMask(const cv::Mat& labels, const NavigableTable& table);
-void NavigabilityMask(const cv::Mat& labels, const NavigableTable& table,
-                      cv::Mat* mask);
-
 }  // namespace povbench

@@ -76,11 +76,11 @@ ShortestPathPlanner::ShortestPathPlanner(const Scenario& scenario,
   BuildGraph();
 }
 
-std::vector<int> ShortestPathPlanner::ObstaclesAlong(const Vector2d& a,
-                                                     const Vector2d& b) const {
-  // Cells the segment passes through (Amanatides-Woo traversal); an
-  // obstacle within the radius of the segment has its grown box in one.
-  std::vector<int> found;
+template <typename Visit>
+bool ShortestPathPlanner::EveryCellAlong(const Vector2d& a, const Vector2d& b,
+                                         Visit visit) const {
+  // Cells the segment passes through (Amanatides-Woo traversal), from a to
+  // b; stops at the first cell that `visit` rejects.
   const Vector2d pa = (a - grid_origin_) / grid_cell_;
   const Vector2d pb = (b - grid_origin_) / grid_cell_;
   int x = static_cast<int>(std::floor(pa.x()));
@@ -100,10 +100,9 @@ std::vector<int> ShortestPathPlanner::ObstaclesAlong(const Vector2d& a,
                    ? ((step_y > 0 ? (y + 1 - pa.y()) : (pa.y() - y)) * t_dy)
                    : inf;
   for (int guard = 0; guard < 100000; ++guard) {
-    if (x >= 0 && y >= 0 && x < grid_nx_ && y < grid_ny_) {
-      for (int k : grid_[static_cast<size_t>(y) * grid_nx_ + x]) {
-        found.push_back(k);
-      }
+    if (x >= 0 && y >= 0 && x < grid_nx_ && y < grid_ny_ &&
+        !visit(grid_[static_cast<size_t>(y) * grid_nx_ + x])) {
+      return false;
     }
     if (x == x_end && y == y_end) {
       break;
@@ -120,9 +119,7 @@ std::vector<int> ShortestPathPlanner::ObstaclesAlong(const Vector2d& a,
       y += step_y;
     }
   }
-  std::sort(found.begin(), found.end());
-  found.erase(std::unique(found.begin(), found.end()), found.end());
-  return found;
+  return true;
 }
 
 bool ShortestPathPlanner::SegmentFree(const Vector2d& a,
@@ -136,12 +133,24 @@ bool ShortestPathPlanner::SegmentFree(const Vector2d& a,
       }
     }
   }
-  for (int k : ObstaclesAlong(a, b)) {
-    if (obstacles_[k].shape.SegmentDistance(a, b) < radius_ - kEpsilon) {
-      return false;
+  // An obstacle within the radius of the segment has its grown box in a
+  // cell the segment passes through. The cells are tested in order from a
+  // and the test ends at the first obstacle that blocks: in a forest most
+  // bitangents are blocked near their start. An obstacle in several cells
+  // is tested once.
+  std::vector<int> tested;
+  return EveryCellAlong(a, b, [&](const std::vector<int>& cell) {
+    for (int k : cell) {
+      if (std::find(tested.begin(), tested.end(), k) != tested.end()) {
+        continue;
+      }
+      if (obstacles_[k].shape.SegmentDistance(a, b) < radius_ - kEpsilon) {
+        return false;
+      }
+      tested.push_back(k);
     }
-  }
-  return true;
+    return true;
+  });
 }
 
 double ShortestPathPlanner::PointClearanceMargin(const Vector2d& p) const {

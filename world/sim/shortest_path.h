@@ -56,8 +56,11 @@ class ShortestPathPlanner {
   bool SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   bool ArcFree(int circle, double from, double to) const;
   double PointClearanceMargin(const Eigen::Vector2d& p) const;
-  std::vector<int> ObstaclesAlong(const Eigen::Vector2d& a,
-                                  const Eigen::Vector2d& b) const;
+  // Calls visit(obstacles of the cell) for each grid cell the segment
+  // passes through, from a, until one returns false; false if one did.
+  template <typename Visit>
+  bool EveryCellAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      Visit visit) const;
   void BuildGraph();
 
   struct SearchResult {

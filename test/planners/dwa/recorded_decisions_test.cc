@@ -20,6 +20,7 @@
 #include "planners/vision/horizon.h"
 #include "world/scenario/scenario.h"
 #include "world/sensors/camera_renderer.h"
+#include "world/sensors/navigability_mask.h"
 #include "world/sim/terrain_map.h"
 #include "world/sim/world.h"
 
