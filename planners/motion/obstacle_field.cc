@@ -115,55 +115,40 @@ double NearestUntilContact(const Ids& ids, double best, Skip skip,
 }
 
 // Along an arc the nearest obstacle of one pose is most often the nearest
-// of the next, and the nearest of the same pose on the arc measured before
-// (a DWA's arcs come in neighbouring commands). Each pose measures those
-// two first: its bound then starts near its final value, and the tests
-// that follow pass most of the rest. The least is the same whatever the
-// order the candidates are measured in, so the answer does not change.
+// of the next, so each pose measures the previous pose's nearest first:
+// its bound then starts near its final value, and the tests that follow
+// pass most of the rest. The least is the same whatever the order the
+// candidates are measured in, so the answer does not change. (Measured:
+// i-DWA's action about 10 % faster. The shape field gains nothing from
+// it on the paper's maps and loses a third among ten circles, where most
+// poses have nothing in reach.)
 template <typename Id>
 class WarmStart {
  public:
   static constexpr Id kNone = static_cast<Id>(-1);
 
-  // `by_pose` holds the nearest of each pose of the arc measured before
-  // (kNone where there is none), and is updated for the next arc.
-  WarmStart(size_t poses, std::vector<Id>* by_pose) : by_pose_(by_pose) {
-    if (by_pose_->size() < poses) {
-      by_pose_->resize(poses, kNone);
-    }
-  }
-
-  // The bound pose k starts from: `cap`, or the least below it of the
-  // hints' distances, measured by `distance(i, bound)`.
+  // The bound a pose starts from: `cap`, or the previous pose's nearest's
+  // distance, measured by `distance(i, cap)`, where that is below it.
   template <typename Distance>
-  double Begin(size_t k, double cap, Distance distance) {
-    pose_ = k;
+  double Begin(double cap, Distance distance) {
     nearest = kNone;
-    double best = cap;
-    for (const Id hint : {previous_, (*by_pose_)[k]}) {
-      if (hint == kNone || hint == nearest) {
-        continue;
-      }
-      const double d = distance(hint, best);
-      if (d < best) {
-        best = d;
-        nearest = hint;
-      }
+    if (previous_ == kNone) {
+      return cap;
     }
-    return best;
+    const double d = distance(previous_, cap);
+    if (d < cap) {
+      nearest = previous_;
+      return d;
+    }
+    return cap;
   }
-  // After pose k: `nearest` is its nearest (kNone when none below cap).
-  void End() {
-    previous_ = nearest;
-    (*by_pose_)[pose_] = nearest;
-  }
+  // After the pose: `nearest` is its nearest (kNone when none below cap).
+  void End() { previous_ = nearest; }
 
   Id nearest = kNone;  // This pose's nearest so far.
 
  private:
-  std::vector<Id>* by_pose_;
   Id previous_ = kNone;  // The previous pose's nearest.
-  size_t pose_ = 0;
 };
 
 }  // namespace
@@ -179,13 +164,13 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   ArcBox(poses, std::hypot(hx, hy) + cap, &lo, &hi);
   GatherNearCells(lo, hi);
   const double circumscribed = std::hypot(hx, hy);
-  WarmStart<uint32_t> warm(poses.size(), &nearest_by_pose_);
+  WarmStart<uint32_t> warm;
   for (size_t k = 0; k < poses.size(); ++k) {
     const Vector2d at(poses[k].x, poses[k].y);
     auto distance = [&](uint32_t i, double so_far) {
       return FootprintPointDistanceBelow(poses[k], hx, hy, by_cell_[i], so_far);
     };
-    double best = warm.Begin(k, cap, distance);
+    double best = warm.Begin(cap, distance);
     for (const uint32_t c : near_cells_) {
       // A point farther from the centre than the circumscribed radius plus
       // the best so far cannot be nearer to the footprint. The cell's box
@@ -297,14 +282,11 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
       near_.push_back(static_cast<int>(i));
     }
   }
-  WarmStart<int> warm(poses.size(), &nearest_by_pose_);
   for (size_t k = 0; k < poses.size(); ++k) {
     const Vector2d at(poses[k].x, poses[k].y);
-    auto distance = [&](int i, double so_far) {
-      return FootprintShapeDistance(poses[k], hx, hy, shapes_[i], so_far);
-    };
+    int nearest = -1;
     const double best = NearestUntilContact(
-        near_, warm.Begin(k, cap, distance),
+        near_, cap,
         [&](int i, double so_far) {
           // The bounding circle gives a lower bound of the distance from
           // the centre; so does a polygon's box, the tighter one for a
@@ -324,8 +306,10 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
               std::max({b.lo.y() - at.y(), at.y() - b.hi.y(), 0.0}));
           return gap.norm() - circumscribed >= so_far;
         },
-        distance, &warm.nearest);
-    warm.End();
+        [&](int i, double so_far) {
+          return FootprintShapeDistance(poses[k], hx, hy, shapes_[i], so_far);
+        },
+        &nearest);
     (*out)[k] = best;
     if (best == 0.0) {
       return static_cast<int>(k);

@@ -68,8 +68,6 @@ class PointObstacleField : public ObstacleField {
   void GatherNearCells(const Eigen::Vector2d& lo,
                        const Eigen::Vector2d& hi) const;
   mutable std::vector<uint32_t> near_cells_;
-  // The nearest point (index in by_cell_) of each pose of the last arc.
-  mutable std::vector<uint32_t> nearest_by_pose_;
 };
 
 // True obstacle geometry (circles and convex polygons).
@@ -93,8 +91,6 @@ class ShapeObstacleField : public ObstacleField {
   std::vector<Shape::Circle> bounds_;  // Bounding circles, for pruning.
   std::vector<Box> boxes_;             // And boxes.
   mutable std::vector<int> near_;      // Scratch for Clearances().
-  // The nearest shape of each pose of the last arc.
-  mutable std::vector<int> nearest_by_pose_;
 };
 
 }  // namespace povbench::motion

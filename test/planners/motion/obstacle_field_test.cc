@@ -1,7 +1,7 @@
 // The obstacle fields' clearances along arcs are exactly the least
-// distance over every obstacle, however the fields prune and whichever
-// arcs they answered before (they start each pose from the nearest
-// obstacles of the previous pose and of the previous arc).
+// distance over every obstacle, however the fields prune (by cell, box and
+// circle, and for points from the previous pose's nearest) and whichever
+// arcs they answered before.
 #include "planners/motion/obstacle_field.h"
 
 #include <algorithm>
