@@ -47,8 +47,7 @@ std::vector<double> Samples(double lo, double hi, int n) {
 Candidate RollOut(const DwaConfig& config, const RobotSpec& robot, double dt,
                   double cv, double cw, const motion::ArcTurn* turns, double hx,
                   double hy, const ObstacleField& field,
-                  std::vector<FootprintPose>* poses,
-                  std::vector<double>* clearances) {
+                  std::vector<FootprintPose>* poses) {
   const int steps = static_cast<int>(poses->size());
   Candidate c;
   c.v = cv;
@@ -56,14 +55,11 @@ Candidate RollOut(const DwaConfig& config, const RobotSpec& robot, double dt,
   for (int k = 0; k < steps; ++k) {
     (*poses)[k] = motion::ArcPose(cv, turns[k], (k + 1) * config.sim_dt);
   }
-  const int contact =
-      field.Clearances(*poses, hx, hy, config.clearance_cap, clearances);
-  c.clearance = config.clearance_cap;
-  for (int k = 0; k < (contact < 0 ? steps : contact + 1); ++k) {
-    c.clearance = std::min(c.clearance, (*clearances)[k]);
-  }
-  if (contact >= 0) {
-    c.collision_time = (contact + 1) * config.sim_dt;
+  const motion::ArcClearance arc =
+      field.ClearanceAlong(*poses, hx, hy, config.clearance_cap);
+  c.clearance = arc.least;
+  if (arc.contact >= 0) {
+    c.collision_time = (arc.contact + 1) * config.sim_dt;
   }
   if (c.collision_time >= 0.0) {
     // Admissible only if the robot, holding the command for one control
@@ -193,7 +189,6 @@ DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
   const int steps = std::max(
       1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
   std::vector<FootprintPose> poses(steps);
-  std::vector<double> clearances;
   const CriticContext context{goal, robot.v_max, nullptr};
   const std::vector<double> omegas =
       Samples(window.omega_lo, window.omega_hi, config.omega_samples);
@@ -209,7 +204,7 @@ DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
     for (size_t iw = 0; iw < omegas.size(); ++iw) {
       const double cw = omegas[iw];
       const Candidate c = RollOut(config, robot, dt, cv, cw, &turns[iw * steps],
-                                  hx, hy, field, &poses, &clearances);
+                                  hx, hy, field, &poses);
       decision.rejected_collision += c.rejection == Rejection::kCollision;
       const Trajectory t{cv, cw, &poses, c.clearance};
       for (const Critic& critic : critics) {

@@ -114,6 +114,14 @@ double NearestUntilContact(const Ids& ids, double best, Skip skip,
   return best;
 }
 
+// The same, when which candidate gave the least does not matter.
+template <typename Ids, typename Skip, typename Distance>
+double NearestUntilContact(const Ids& ids, double best, Skip skip,
+                           Distance distance) {
+  std::ranges::range_value_t<Ids> nearest{};
+  return NearestUntilContact(ids, best, skip, distance, &nearest);
+}
+
 // Along an arc the nearest obstacle of one pose is most often the nearest
 // of the next, so each pose measures the previous pose's nearest first:
 // its bound then starts near its final value, and the tests that follow
@@ -127,23 +135,29 @@ class WarmStart {
  public:
   static constexpr Id kNone = static_cast<Id>(-1);
 
-  // The bound a pose starts from: `cap`, or the previous pose's nearest's
-  // distance, measured by `distance(i, cap)`, where that is below it.
+  // The bound a pose starts from: `bound` (the arc's least so far), or
+  // the previous nearest's distance, measured by `distance(i, bound)`,
+  // where that is below it.
   template <typename Distance>
-  double Begin(double cap, Distance distance) {
+  double Begin(double bound, Distance distance) {
     nearest = kNone;
     if (previous_ == kNone) {
-      return cap;
+      return bound;
     }
-    const double d = distance(previous_, cap);
-    if (d < cap) {
+    const double d = distance(previous_, bound);
+    if (d < bound) {
       nearest = previous_;
       return d;
     }
-    return cap;
+    return bound;
   }
-  // After the pose: `nearest` is its nearest (kNone when none below cap).
-  void End() { previous_ = nearest; }
+  // After the pose: `nearest` is its nearest, kNone when none was below
+  // the bound it started from; then the one before stays the guess.
+  void End() {
+    if (nearest != kNone) {
+      previous_ = nearest;
+    }
+  }
 
   Id nearest = kNone;  // This pose's nearest so far.
 
@@ -153,12 +167,12 @@ class WarmStart {
 
 }  // namespace
 
-int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
-                                   double hx, double hy, double cap,
-                                   std::vector<double>* out) const {
-  out->assign(poses.size(), cap);
+ArcClearance PointObstacleField::ClearanceAlong(
+    const std::vector<FootprintPose>& poses, double hx, double hy,
+    double cap) const {
+  ArcClearance arc{cap, -1};
   if (points_.empty() || poses.empty()) {
-    return -1;
+    return arc;
   }
   Vector2d lo, hi;
   ArcBox(poses, std::hypot(hx, hy) + cap, &lo, &hi);
@@ -170,7 +184,7 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
     auto distance = [&](uint32_t i, double so_far) {
       return FootprintPointDistanceBelow(poses[k], hx, hy, by_cell_[i], so_far);
     };
-    double best = warm.Begin(cap, distance);
+    double best = warm.Begin(arc.least, distance);
     for (const uint32_t c : near_cells_) {
       // A point farther from the centre than the circumscribed radius plus
       // the best so far cannot be nearer to the footprint. The cell's box
@@ -197,12 +211,13 @@ int PointObstacleField::Clearances(const std::vector<FootprintPose>& poses,
       }
     }
     warm.End();
-    (*out)[k] = best;
+    arc.least = best;
     if (best == 0.0) {
-      return static_cast<int>(k);
+      arc.contact = static_cast<int>(k);
+      return arc;
     }
   }
-  return -1;
+  return arc;
 }
 
 PointObstacleField::CellRange PointObstacleField::CellsOf(
@@ -252,7 +267,6 @@ double ShapeObstacleField::Clearance(const FootprintPose& pose, double hx,
                                      double hy, double cap) const {
   const double reach = std::hypot(hx, hy) + cap;
   const Vector2d at(pose.x, pose.y);
-  size_t nearest = 0;
   return NearestUntilContact(
       std::views::iota(size_t{0}, shapes_.size()), cap,
       [&](size_t i, double) {
@@ -260,16 +274,15 @@ double ShapeObstacleField::Clearance(const FootprintPose& pose, double hx,
       },
       [&](size_t i, double) {
         return FootprintShapeDistance(pose, hx, hy, shapes_[i]);
-      },
-      &nearest);
+      });
 }
 
-int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
-                                   double hx, double hy, double cap,
-                                   std::vector<double>* out) const {
-  out->assign(poses.size(), cap);
+ArcClearance ShapeObstacleField::ClearanceAlong(
+    const std::vector<FootprintPose>& poses, double hx, double hy,
+    double cap) const {
+  ArcClearance arc{cap, -1};
   if (shapes_.empty() || poses.empty()) {
-    return -1;
+    return arc;
   }
   const double circumscribed = std::hypot(hx, hy);
   Vector2d lo, hi;
@@ -284,9 +297,8 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
   }
   for (size_t k = 0; k < poses.size(); ++k) {
     const Vector2d at(poses[k].x, poses[k].y);
-    int nearest = -1;
-    const double best = NearestUntilContact(
-        near_, cap,
+    arc.least = NearestUntilContact(
+        near_, arc.least,
         [&](int i, double so_far) {
           // The bounding circle gives a lower bound of the distance from
           // the centre; so does a polygon's box, the tighter one for a
@@ -308,14 +320,13 @@ int ShapeObstacleField::Clearances(const std::vector<FootprintPose>& poses,
         },
         [&](int i, double so_far) {
           return FootprintShapeDistance(poses[k], hx, hy, shapes_[i], so_far);
-        },
-        &nearest);
-    (*out)[k] = best;
-    if (best == 0.0) {
-      return static_cast<int>(k);
+        });
+    if (arc.least == 0.0) {
+      arc.contact = static_cast<int>(k);
+      return arc;
     }
   }
-  return -1;
+  return arc;
 }
 
 }  // namespace povbench::motion

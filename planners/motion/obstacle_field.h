@@ -10,6 +10,14 @@
 
 namespace povbench::motion {
 
+// An arc's clearance: the least distance from the footprint to an obstacle
+// over its poses up to the first in contact, at most the cap; and that
+// pose's index, or -1 when the arc stays clear.
+struct ArcClearance {
+  double least;
+  int contact;
+};
+
 // Where a DWA's obstacles come from, in the body frame at decision time.
 // The one thing that differs between the image DWA (points from the
 // navigability image and depth) and the full-knowledge DWA (true shapes).
@@ -20,13 +28,13 @@ class ObstacleField {
   // nearest obstacle, or `cap` when none is nearer than cap.
   virtual double Clearance(const FootprintPose& pose, double hx, double hy,
                            double cap) const = 0;
-  // The same along a rolled-out arc, pose by pose, stopping at the first
-  // pose in contact: obstacles far from the whole arc are dropped once, not
-  // once per pose. Fills `out` up to that pose and returns its index, or
-  // -1 when the arc stays clear.
-  virtual int Clearances(const std::vector<FootprintPose>& poses, double hx,
-                         double hy, double cap,
-                         std::vector<double>* out) const = 0;
+  // The same along a rolled-out arc, stopping at the first pose in
+  // contact. Obstacles far from the whole arc are dropped once, not once
+  // per pose, and each pose only looks for obstacles nearer than the least
+  // so far along the arc: a DWA scores an arc by that least alone.
+  virtual ArcClearance ClearanceAlong(const std::vector<FootprintPose>& poses,
+                                      double hx, double hy,
+                                      double cap) const = 0;
   virtual bool empty() const = 0;
 };
 
@@ -39,8 +47,8 @@ class PointObstacleField : public ObstacleField {
 
   double Clearance(const FootprintPose& pose, double hx, double hy,
                    double cap) const override;
-  int Clearances(const std::vector<FootprintPose>& poses, double hx, double hy,
-                 double cap, std::vector<double>* out) const override;
+  ArcClearance ClearanceAlong(const std::vector<FootprintPose>& poses,
+                              double hx, double hy, double cap) const override;
   bool empty() const override { return points_.empty(); }
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
 
@@ -64,7 +72,7 @@ class PointObstacleField : public ObstacleField {
   };
   CellRange CellsOf(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const;
 
-  // Scratch for Clearances(): the non-empty cells in reach of the arc.
+  // Scratch for ClearanceAlong(): the non-empty cells in reach of the arc.
   void GatherNearCells(const Eigen::Vector2d& lo,
                        const Eigen::Vector2d& hi) const;
   mutable std::vector<uint32_t> near_cells_;
@@ -77,8 +85,8 @@ class ShapeObstacleField : public ObstacleField {
 
   double Clearance(const FootprintPose& pose, double hx, double hy,
                    double cap) const override;
-  int Clearances(const std::vector<FootprintPose>& poses, double hx, double hy,
-                 double cap, std::vector<double>* out) const override;
+  ArcClearance ClearanceAlong(const std::vector<FootprintPose>& poses,
+                              double hx, double hy, double cap) const override;
   bool empty() const override { return shapes_.empty(); }
 
  private:
@@ -90,7 +98,7 @@ class ShapeObstacleField : public ObstacleField {
   };
   std::vector<Shape::Circle> bounds_;  // Bounding circles, for pruning.
   std::vector<Box> boxes_;             // And boxes.
-  mutable std::vector<int> near_;      // Scratch for Clearances().
+  mutable std::vector<int> near_;      // Scratch for ClearanceAlong().
 };
 
 }  // namespace povbench::motion

@@ -38,13 +38,12 @@ GovernedAction GovernCommand(const Action& desired,
   const int steps = std::max(
       1, static_cast<int>(std::lround(config.horizon / config.sim_dt)));
   std::vector<motion::FootprintPose> poses(steps);
-  std::vector<double> clearances;
   const auto safe = [&](const Action& a) {
     for (int k = 0; k < steps; ++k) {
       poses[k] = motion::ArcPose(a.v, a.omega, (k + 1) * config.sim_dt);
     }
     // Only contact matters here, so the clearance cap can be small.
-    const int contact = obstacles.Clearances(poses, hx, hy, 0.05, &clearances);
+    const int contact = obstacles.ClearanceAlong(poses, hx, hy, 0.05).contact;
     return contact < 0 ||
            motion::StopsInTime(a.v, a.omega, contact * config.sim_dt,
                                control_dt, robot.a_max, robot.alpha_max);

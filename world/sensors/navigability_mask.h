@@ -22,7 +22,7 @@ class NavigabilityMasker {
 
  private:
   NavigableTable table_;
-  // The minority's ids (the first repeated to fill four: repeating an id
+  // The minority's ids (the last repeated to fill four: repeating an id
   // changes no comparison's outcome), valid when 0 < minority_count_ <= 4.
   std::array<uint8_t, 4> minority_{};
   int minority_count_ = 0;

@@ -122,8 +122,23 @@ bool ShortestPathPlanner::EveryCellAlong(const Vector2d& a, const Vector2d& b,
   return true;
 }
 
-bool ShortestPathPlanner::SegmentFree(const Vector2d& a,
-                                      const Vector2d& b) const {
+void ShortestPathPlanner::ObstacleStamps::NextSegment() {
+  if (++current_ == 0) {  // Wrapped: forget every stamp.
+    std::fill(stamps_.begin(), stamps_.end(), 0);
+    current_ = 1;
+  }
+}
+
+bool ShortestPathPlanner::ObstacleStamps::FirstVisit(int k) {
+  if (stamps_[k] == current_) {
+    return false;
+  }
+  stamps_[k] = current_;
+  return true;
+}
+
+bool ShortestPathPlanner::SegmentFree(const Vector2d& a, const Vector2d& b,
+                                      ObstacleStamps* tested) const {
   if (walls_) {
     for (const Vector2d& p : {a, b}) {
       if (p.x() < radius_ - kEpsilon || p.y() < radius_ - kEpsilon ||
@@ -138,16 +153,13 @@ bool ShortestPathPlanner::SegmentFree(const Vector2d& a,
   // and the test ends at the first obstacle that blocks: in a forest most
   // bitangents are blocked near their start. An obstacle in several cells
   // is tested once.
-  std::vector<int> tested;
+  tested->NextSegment();
   return EveryCellAlong(a, b, [&](const std::vector<int>& cell) {
     for (int k : cell) {
-      if (std::find(tested.begin(), tested.end(), k) != tested.end()) {
-        continue;
-      }
-      if (obstacles_[k].shape.SegmentDistance(a, b) < radius_ - kEpsilon) {
+      if (tested->FirstVisit(k) &&
+          obstacles_[k].shape.SegmentDistance(a, b) < radius_ - kEpsilon) {
         return false;
       }
-      tested.push_back(k);
     }
     return true;
   });
@@ -205,6 +217,7 @@ void ShortestPathPlanner::BuildGraph() {
     adjacency_[b].push_back({a, length, -sweep});
     ++edge_count_;
   };
+  ObstacleStamps tested(obstacles_.size());
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       const Circle& a = circles_[i];
@@ -224,7 +237,7 @@ void ShortestPathPlanner::BuildGraph() {
           const double angle_b = inner ? angle_a + std::numbers::pi : angle_a;
           const Vector2d pa = OnCircle(a.center, a.radius, angle_a);
           const Vector2d pb = OnCircle(b.center, b.radius, angle_b);
-          if (!IsFree(pa) || !IsFree(pb) || !SegmentFree(pa, pb)) {
+          if (!IsFree(pa) || !IsFree(pb) || !SegmentFree(pa, pb, &tested)) {
             continue;
           }
           add_edge(add_node(i, angle_a), add_node(j, angle_b), (pb - pa).norm(),

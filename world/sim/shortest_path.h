@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -53,7 +54,24 @@ class ShortestPathPlanner {
     double sweep;  // Signed arc angle (counter-clockwise > 0); 0: segment.
   };
 
-  bool SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Which obstacles the current segment test has measured: a stamp per
+  // obstacle, so that starting the next test forgets them in O(1). One per
+  // caller (the graph's build, each query), which keeps the planner's
+  // const queries free of shared scratch.
+  class ObstacleStamps {
+   public:
+    explicit ObstacleStamps(size_t obstacles) : stamps_(obstacles, 0) {}
+    void NextSegment();
+    // True the first time obstacle k is seen since NextSegment().
+    bool FirstVisit(int k);
+
+   private:
+    std::vector<uint32_t> stamps_;
+    uint32_t current_ = 0;
+  };
+
+  bool SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                   ObstacleStamps* tested) const;
   bool ArcFree(int circle, double from, double to) const;
   double PointClearanceMargin(const Eigen::Vector2d& p) const;
   // Calls visit(obstacles of the cell) for each grid cell the segment

@@ -19,10 +19,13 @@ using Eigen::Vector2d;
 // (base + 1), their tangent points on the circles, and the edges that join
 // them to the permanent graph.
 struct ShortestPathPlanner::QueryGraph {
+  explicit QueryGraph(size_t obstacles) : tested(obstacles) {}
+
   int base = 0;
   std::vector<Node> nodes;
   std::unordered_map<int, std::vector<Edge>> edges;
   std::unordered_map<int, std::vector<int>> on_circle;
+  ObstacleStamps tested;  // For its segment tests.
 
   void AddEdge(int a, int b, double length, double sweep) {
     edges[a].push_back({b, length, sweep});
@@ -50,7 +53,7 @@ void ShortestPathPlanner::AddEndTangents(QueryGraph* g) const {
         const double angle = std::atan2(std::sin(AngleOf(d) + sign * beta),
                                         std::cos(AngleOf(d) + sign * beta));
         const Vector2d t = OnCircle(c.center, c.radius, angle);
-        if (!IsFree(t) || !SegmentFree(p, t)) {
+        if (!IsFree(t) || !SegmentFree(p, t, &g->tested)) {
           continue;
         }
         g->nodes.push_back({i, angle, t});
@@ -151,11 +154,11 @@ std::optional<ShortestPathPlanner::SearchResult> ShortestPathPlanner::Search(
   if (!IsFree(start) || !IsFree(goal)) {
     return std::nullopt;
   }
-  if (SegmentFree(start, goal)) {
+  QueryGraph g(obstacles_.size());
+  if (SegmentFree(start, goal, &g.tested)) {
     return SearchResult{
         (goal - start).norm(), {{-1, 0.0, start}, {-1, 0.0, goal}}, {0.0}};
   }
-  QueryGraph g;
   g.base = static_cast<int>(nodes_.size());
   g.nodes = {{-1, 0.0, start}, {-1, 0.0, goal}};
   AddEndTangents(&g);

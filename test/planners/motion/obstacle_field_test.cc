@@ -1,6 +1,6 @@
 // The obstacle fields' clearances along arcs are exactly the least
-// distance over every obstacle, however the fields prune (by cell, box and
-// circle, and for points from the previous pose's nearest) and whichever
+// distance over every obstacle and pose, however the fields prune (by cell, box
+// and circle, and for points from the previous pose's nearest) and whichever
 // arcs they answered before.
 #include "planners/motion/obstacle_field.h"
 
@@ -37,44 +37,49 @@ std::vector<std::vector<FootprintPose>> Arcs() {
   return arcs;
 }
 
-// What Clearances must give: per pose the least of the cap and every
-// obstacle's distance, up to the first pose in contact.
+// What ClearanceAlong must give: the least of the cap and every
+// obstacle's distance over the poses up to the first in contact, and that
+// pose. Every arc is asked whole and cut short at each length, so that the
+// contact and the pose that sets the least fall anywhere along it.
 template <typename DistanceFn>
 void ExpectLeastDistances(const ObstacleField& field, size_t obstacles,
                           DistanceFn distance) {
-  std::vector<std::vector<FootprintPose>> arcs = Arcs();
+  std::vector<std::vector<FootprintPose>> arcs;
+  for (const std::vector<FootprintPose>& arc : Arcs()) {
+    for (int n = kSteps; n >= 1; --n) {
+      arcs.emplace_back(arc.begin(), arc.begin() + n);
+    }
+  }
   int contacts = 0;
   int below_cap = 0;
   // Twice, the second time in the reverse order, so that each arc starts
   // from what other arcs left.
   for (int pass = 0; pass < 2; ++pass) {
     for (size_t a = 0; a < arcs.size(); ++a) {
-      std::vector<double> got;
-      const int contact = field.Clearances(arcs[a], kHx, kHy, kCap, &got);
-      int expected_contact = -1;
-      for (int k = 0; k < kSteps && expected_contact < 0; ++k) {
-        double least = kCap;
+      const ArcClearance got = field.ClearanceAlong(arcs[a], kHx, kHy, kCap);
+      ArcClearance expected{kCap, -1};
+      for (size_t k = 0; k < arcs[a].size() && expected.contact < 0; ++k) {
         for (size_t i = 0; i < obstacles; ++i) {
-          least = std::min(least, distance(arcs[a][k], i));
+          expected.least = std::min(expected.least, distance(arcs[a][k], i));
         }
-        ASSERT_EQ(got[k], least) << "arc " << a << " pose " << k;
-        below_cap += least < kCap;
-        if (least == 0.0) {
-          expected_contact = k;
+        if (expected.least == 0.0) {
+          expected.contact = static_cast<int>(k);
         }
       }
-      ASSERT_EQ(contact, expected_contact) << "arc " << a;
-      contacts += contact >= 0;
+      ASSERT_EQ(got.least, expected.least) << "arc " << a;
+      ASSERT_EQ(got.contact, expected.contact) << "arc " << a;
+      contacts += got.contact >= 0;
+      below_cap += got.least > 0.0 && got.least < kCap;
     }
     std::reverse(arcs.begin(), arcs.end());
   }
-  // The scene exercises both: arcs that stop at a contact, and poses
-  // whose clearance an obstacle sets.
-  EXPECT_GT(contacts, 10) << below_cap;
-  EXPECT_GT(below_cap, 500);
+  // The scene exercises both: arcs that stop at a contact, and arcs whose
+  // clearance an obstacle sets short of contact.
+  EXPECT_GT(contacts, 100) << below_cap;
+  EXPECT_GT(below_cap, 300) << contacts;
 }
 
-TEST(PointObstacleField, ClearancesAreTheLeastDistanceOverAllPoints) {
+TEST(PointObstacleField, ClearanceAlongIsTheLeastOverAllPointsAndPoses) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> x(-0.5, 4.0), y(-3.0, 3.0);
   std::vector<Vector2d> points;
@@ -90,7 +95,7 @@ TEST(PointObstacleField, ClearancesAreTheLeastDistanceOverAllPoints) {
       });
 }
 
-TEST(ShapeObstacleField, ClearancesAreTheLeastDistanceOverAllShapes) {
+TEST(ShapeObstacleField, ClearanceAlongIsTheLeastOverAllShapesAndPoses) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> x(0.3, 5.0), y(-3.0, 3.0);
   std::uniform_real_distribution<double> size(0.05, 0.4), turn(0.0, 3.0);
