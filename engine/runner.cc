@@ -189,10 +189,12 @@ class Collector {
     return write_error_.get();
   }
 
+  // The last report, summarised once: written, then the run's result.
   void Finish() {
     Notify(true);
+    Report report = Snapshot(std::move(finished_));
     if (!write_error_) {
-      Write();
+      WriteReport(options_.out, report);
     }
     if (write_error_) {
       throw *write_error_;
@@ -200,10 +202,7 @@ class Collector {
     if (journal_ && !result_->interrupted) {
       journal_->Remove();
     }
-    context_["machine_speed_ms"] = MachineSpeedMs();
-    result_->report.context = context_;
-    result_->report.episodes = std::move(finished_);
-    Summarize(&result_->report);
+    result_->report = std::move(report);
   }
 
  private:
@@ -216,12 +215,12 @@ class Collector {
     ++result_->ran;
     Notify(false);
     // The report on disk follows the run (the journal holds the rest
-    // between writes): the first episode at once, then at most twice a
-    // second and at most a twentieth of the time, since a write grows with
+    // between writes): the first episode at once, then at most once a
+    // second and at most a fiftieth of the time, since a write grows with
     // the episodes done (and holds the lock every worker adds through), so
     // large sweeps do not spend their time rewriting it.
-    const auto wait = std::max<Clock::duration>(std::chrono::milliseconds(500),
-                                                20 * last_write_cost_);
+    const auto wait = std::max<Clock::duration>(std::chrono::seconds(1),
+                                                50 * last_write_cost_);
     if (result_->ran == 1 || Clock::now() - last_write_ > wait) {
       Write();
     }
@@ -237,14 +236,18 @@ class Collector {
 
   void Write() {
     const auto start = Clock::now();
+    WriteReport(options_.out, Snapshot(finished_));
+    last_write_ = Clock::now();
+    last_write_cost_ = last_write_ - start;
+  }
+
+  Report Snapshot(std::vector<EpisodeResult> episodes) {
     Report r;
     context_["machine_speed_ms"] = MachineSpeedMs();
     r.context = context_;
-    r.episodes = finished_;
+    r.episodes = std::move(episodes);
     Summarize(&r);
-    WriteReport(options_.out, r);
-    last_write_ = Clock::now();
-    last_write_cost_ = last_write_ - start;
+    return r;
   }
 
   // The median of the fixed workload's times before each episode run now

@@ -52,11 +52,11 @@ struct RunResult {
 // world and planner and a random stream from (suite seed, scenario, pair),
 // so results do not depend on threads, order or shards. The report at
 // `out` is rewritten atomically as episodes finish (after the first, then
-// at most twice a second) and at the end, and every finished episode is
-// also appended to its journal at once (engine/journal.h), so a kill loses
-// nothing that finished. `cancel` stops the run early (Ctrl-C). The run
-// holds a lock on `out` (common/output_lock.h) throughout; a report that
-// cannot be written stops the run with an InputError once the episodes
+// at most once a second and a fiftieth of the time) and at the end, and every
+// finished episode is also appended to its journal at once (engine/journal.h),
+// so a kill loses nothing that finished. `cancel` stops the run early (Ctrl-C).
+// The run holds a lock on `out` (common/output_lock.h) throughout; a report
+// that cannot be written stops the run with an InputError once the episodes
 // under way have reached the journal.
 RunResult RunSuite(const Suite& suite, const RunOptions& options,
                    const std::atomic<bool>& cancel);

@@ -34,15 +34,19 @@ void VisualHorizon(const cv::Mat& mask, std::vector<int>* psi) {
     }
     if (died != 0) {
       // Most rows lose a few columns: compare eight at a time and look
-      // closer only where a word changed.
+      // closer only where a word changed (a fixed-size copy, which the
+      // compiler makes one load; the last columns of a width not a
+      // multiple of eight one by one).
       for (int u0 = 0; u0 < w; u0 += 8) {
         const int u1 = std::min(u0 + 8, w);
-        uint64_t a = 0;
-        uint64_t b = 0;
-        std::memcpy(&a, alive.data() + u0, u1 - u0);
-        std::memcpy(&b, next.data() + u0, u1 - u0);
-        if (a == b) {
-          continue;
+        if (u1 - u0 == 8) {
+          uint64_t a;
+          uint64_t b;
+          std::memcpy(&a, alive.data() + u0, 8);
+          std::memcpy(&b, next.data() + u0, 8);
+          if (a == b) {
+            continue;
+          }
         }
         for (int u = u0; u < u1; ++u) {
           if (alive[u] != next[u]) {

@@ -142,10 +142,17 @@ void ObstacleFan::CastRay(const World& world, int k, double cx, double cy,
       continue;
     }
     const float fraction = out.fraction;
-    // Where the ray leaves the fixture: cast it back from the far end.
-    float exit = 1.0f;
-    if (c.fixture->RayCast(&out, back, 0)) {
-      exit = 1.0f - out.fraction;
+    // Where the ray leaves the fixture (cast back from the far end) is the
+    // far edge of a prism's top, which only a prism lower than the camera
+    // shows. A taller one's side hides everything behind it, so its exit
+    // changes no pixel: it only merged touching pieces, which are hidden
+    // behind the first.
+    float exit = fraction;
+    if (static_cast<float>(c.tag->height) < camera_height_) {
+      exit = 1.0f;
+      if (c.fixture->RayCast(&out, back, 0)) {
+        exit = 1.0f - out.fraction;
+      }
     }
     hits_.push_back(
         {fraction * range, std::max(exit, fraction) * range, c.fixture});
