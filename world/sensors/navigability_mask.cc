@@ -6,16 +6,41 @@ namespace povbench {
 
 namespace {
 
-// mask[i] = 255 where labels[i] is one of the four ids, else 0, then
-// flipped by `flip`: one pass that the compiler vectorises.
-void MaskOfFourIds(const uint8_t* labels, size_t n,
-                   const std::array<uint8_t, 4>& ids, uint8_t flip,
-                   uint8_t* mask) {
+// mask[i] = 255 where labels[i] is one of the first N ids, else 0, then
+// flipped by `flip`: one pass that the compiler vectorises, with N
+// compares a byte (N known here, so that one id costs one compare).
+template <int N>
+void MaskOfIds(const uint8_t* labels, size_t n,
+               const std::array<uint8_t, 4>& ids, uint8_t flip, uint8_t* mask) {
   const uint8_t a = ids[0], b = ids[1], c = ids[2], d = ids[3];
   for (size_t i = 0; i < n; ++i) {
     const uint8_t l = labels[i];
-    const bool hit = (l == a) | (l == b) | (l == c) | (l == d);
+    bool hit = l == a;
+    if constexpr (N > 1) {
+      hit |= l == b;
+    }
+    if constexpr (N > 2) {
+      hit |= l == c;
+    }
+    if constexpr (N > 3) {
+      hit |= l == d;
+    }
     mask[i] = static_cast<uint8_t>(-static_cast<uint8_t>(hit)) ^ flip;
+  }
+}
+
+void MaskOfFewIds(const uint8_t* labels, size_t n,
+                  const std::array<uint8_t, 4>& ids, int count, uint8_t flip,
+                  uint8_t* mask) {
+  switch (count) {
+    case 1:
+      return MaskOfIds<1>(labels, n, ids, flip, mask);
+    case 2:
+      return MaskOfIds<2>(labels, n, ids, flip, mask);
+    case 3:
+      return MaskOfIds<3>(labels, n, ids, flip, mask);
+    default:
+      return MaskOfIds<4>(labels, n, ids, flip, mask);
   }
 }
 
@@ -62,13 +87,13 @@ void NavigabilityMasker::Apply(const cv::Mat& labels, cv::Mat* mask) const {
     return;
   }
   if (labels.isContinuous() && mask->isContinuous()) {
-    MaskOfFourIds(labels.data, labels.total(), minority_, flip_bits,
-                  mask->data);
+    MaskOfFewIds(labels.data, labels.total(), minority_, minority_count_,
+                 flip_bits, mask->data);
     return;
   }
   for (int v = 0; v < labels.rows; ++v) {
-    MaskOfFourIds(labels.ptr<uint8_t>(v), labels.cols, minority_, flip_bits,
-                  mask->ptr<uint8_t>(v));
+    MaskOfFewIds(labels.ptr<uint8_t>(v), labels.cols, minority_,
+                 minority_count_, flip_bits, mask->ptr<uint8_t>(v));
   }
 }
 

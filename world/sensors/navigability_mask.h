@@ -12,7 +12,8 @@ namespace povbench {
 // Makes the navigability mask (255 navigable, 0 not) of label images, for
 // one table. A scene has a few navigable classes, so the mask is one pass
 // that compares each pixel with the (at most four) classes that differ
-// from the majority, then flips it if those were the non-navigable ones.
+// from the majority, one compare each, then flips it if those were the
+// non-navigable ones.
 // Which classes those are is worked out once, here, not per frame.
 class NavigabilityMasker {
  public:

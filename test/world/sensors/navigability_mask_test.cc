@@ -24,7 +24,8 @@ TEST(NavigabilityMask, IsTheTableAtEveryPixel) {
   const std::vector<NavigableTable> tables = {
       table_of({}, false),                   // Nothing navigable.
       table_of({}, true),                    // Everything.
-      table_of({3}, false),                  // One class.
+      table_of({3}, false),                  // One class: one compare.
+      table_of({3, 200}, false),             // Two.
       table_of({1, 3, 200, 255}, false),     // Four: compares.
       table_of({0, 3, 9}, true),             // All but three: inverted.
       table_of({1, 2, 3, 4, 5, 6}, false)};  // Six: the lookup table.
