@@ -2,16 +2,19 @@
 // (reference_camera_renderer.h, the pre-issue-17 code kept verbatim): every
 // pixel of the labels and the depth must be bit-identical, over poses
 // spread across the paper's environments, a BARN world, a world of moving
-// obstacles after they moved, and terrain regions, at the paper's camera
-// and at other sizes and fan widths.
+// obstacles after they moved, terrain regions and concave prisms (touching
+// convex pieces), at the paper's camera and at other sizes and fan widths.
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "test/test_support.h"
 #include "test/world/sensors/reference_camera_renderer.h"
 #include "world/scenario/scenario.h"
+#include "world/scenario/semantic_classes.h"
 #include "world/sensors/camera_renderer.h"
 
 namespace povbench {
@@ -59,8 +62,8 @@ struct Case {
   int physics_steps = 0;  // Before rendering, so moving obstacles moved.
 };
 
-void ExpectSameFrames(const Case& c) {
-  Scenario scenario = LoadScenario(ScenarioPath(c.scenario));
+// Returns in how many frames each class id is in view.
+std::array<int, 256> ExpectSameFrames(Scenario scenario, const Case& c) {
   scenario.camera.width = c.width;
   scenario.camera.height = c.height;
   const TerrainMap terrain(scenario);
@@ -68,6 +71,7 @@ void ExpectSameFrames(const Case& c) {
   ReferenceCameraRenderer reference(camera, c.fan_rays);
   CameraRenderer renderer(scenario.camera, c.fan_rays);
   int frames_with_obstacles = 0;
+  std::array<int, 256> frames_showing{};
   for (const Pose2& pose : LatticePoses(scenario, 4)) {
     World world(scenario, pose);
     for (int i = 0; i < c.physics_steps; ++i) {
@@ -89,8 +93,16 @@ void ExpectSameFrames(const Case& c) {
     const cv::Mat obstacle =
         (want.labels != terrain.ground_class()) & (want.labels != kSkyClass);
     frames_with_obstacles += cv::countNonZero(obstacle) > 0;
+    for (int id = 0; id < 256; ++id) {
+      frames_showing[id] += cv::countNonZero(want.labels == id) > 0;
+    }
   }
   EXPECT_GE(frames_with_obstacles, 12);
+  return frames_showing;
+}
+
+void ExpectSameFrames(const Case& c) {
+  ExpectSameFrames(LoadScenario(ScenarioPath(c.scenario)), c);
 }
 
 TEST(ReferenceCamera, PaperEnvironmentsBitIdentical) {
@@ -110,6 +122,39 @@ TEST(ReferenceCamera, MovedObstaclesBitIdentical) {
 
 TEST(ReferenceCamera, TerrainRegionsBitIdentical) {
   ExpectSameFrames({"studies/selective_both"});
+}
+
+// Concave prisms, which the world splits into touching convex pieces that
+// a ray crosses one after the other: taller than the camera (the fan no
+// longer merges their pieces' intervals, which the first piece hides) and
+// lower (whose tops show, pieces merged).
+TEST(ReferenceCamera, ConcavePrismsBitIdentical) {
+  nlohmann::json doc = testing::EmptyArena(20.0, 20.0);
+  auto prism = [](nlohmann::json points, double height, const char* cls) {
+    return nlohmann::json{{"shape", "polygon"},
+                          {"points", std::move(points)},
+                          {"height", height},
+                          {"class", cls}};
+  };
+  // A U and a comb of three teeth, taller than the camera, and two Ls,
+  // lower (8, 14, 6 and 5 vertices).
+  const nlohmann::json u = {{4, 4}, {8, 4}, {8, 8}, {7, 8},
+                            {7, 5}, {5, 5}, {5, 8}, {4, 8}};
+  const nlohmann::json comb = {{3, 14}, {9, 14}, {9, 15}, {8, 15}, {8, 17},
+                               {7, 17}, {7, 15}, {6, 15}, {6, 17}, {5, 17},
+                               {5, 15}, {4, 15}, {4, 17}, {3, 17}};
+  const nlohmann::json l = {{12, 12}, {16, 12}, {16, 13},
+                            {13, 13}, {13, 16}, {12, 16}};
+  doc["obstacles"] = {
+      prism(u, 3.0, "building"), prism(comb, 2.0, "building"),
+      prism(l, 0.3, "rock"),
+      prism({{12, 4}, {16, 4}, {16, 5}, {13, 5}, {13, 8}}, 0.3, "rock")};
+  const Scenario scenario = testing::ScenarioFromJson(doc.dump());
+  ASSERT_GT(scenario.camera.mount_height, 0.3);  // Over the Ls,
+  ASSERT_LT(scenario.camera.mount_height, 2.0);  // under the U and comb.
+  const std::array<int, 256> showing = ExpectSameFrames(scenario, {"concave"});
+  EXPECT_GE(showing[*FindClassId("building")], 4);
+  EXPECT_GE(showing[*FindClassId("rock")], 4);
 }
 
 TEST(ReferenceCamera, OtherSizesAndFansBitIdentical) {
