@@ -52,8 +52,9 @@ void ExpectLeastDistances(const ObstacleField& field, size_t obstacles,
   }
   int contacts = 0;
   int below_cap = 0;
-  // Twice, the second time in the reverse order, so that each arc starts
-  // from what other arcs left.
+  // Twice, the second time in the reverse order: a field keeps scratch
+  // (the cells or shapes near an arc) from one call to the next, and no
+  // answer may depend on which arc came before.
   for (int pass = 0; pass < 2; ++pass) {
     for (size_t a = 0; a < arcs.size(); ++a) {
       const ArcClearance got = field.ClearanceAlong(arcs[a], kHx, kHy, kCap);
