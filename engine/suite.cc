@@ -105,7 +105,8 @@ Suite LoadSuiteOrScenario(const std::string& file,
 
 namespace {
 
-// A bare scenario: every registered planner's default variants.
+// A bare scenario: every registered planner's default variants (but the
+// named readings, VariantSpec::in_bare_runs).
 Suite BareScenarioSuite(const nlohmann::json& doc, const std::string& file,
                         const PlannerRegistry& registry, Suite suite) {
   ParseScenario(doc, file);
@@ -113,6 +114,9 @@ Suite BareScenarioSuite(const nlohmann::json& doc, const std::string& file,
   suite.scenarios.push_back({file, doc});
   for (const PlannerInfo& info : registry.planners()) {
     for (const VariantSpec& variant : info.DefaultVariants()) {
+      if (!variant.in_bare_runs) {
+        continue;
+      }
       suite.planners.push_back(MakeVariant(
           variant.name, info.type, variant.params, registry, file, "planners"));
     }

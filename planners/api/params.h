@@ -101,9 +101,13 @@ ParamValues ResolveParams(const std::vector<ParamSpec>& specs,
 
 // A named variant of a planner type: what a suite entry without a name, or
 // a suite made from a bare scenario file, calls it, with its parameters.
+// A suite entry of that name and type takes these parameters.
 struct VariantSpec {
   std::string name;
   nlohmann::json params = nlohmann::json::object();
+  // Whether a suite made from a bare scenario file runs it; the readings of
+  // a paper's planner are named for suites without running everywhere.
+  bool in_bare_runs = true;
 };
 
 }  // namespace povbench

@@ -194,4 +194,32 @@ bool FreeSpace::Reachable(int v, int u) const {
   return Contains(ReachBegin(v), ReachEnd(v), u);
 }
 
+std::optional<FreeSpace::Pixel> FreeSpace::NearestReachable(int u,
+                                                            int v) const {
+  if (blocked_) {
+    return std::nullopt;
+  }
+  // Squared distances are exact integers, so ties are exact too; rows are
+  // visited top down and intervals left to right, and only a strictly
+  // nearer pixel replaces the best.
+  std::optional<Pixel> best;
+  long long best_d2 = 0;
+  for (int row = top_row_; row < height_; ++row) {
+    const long long dv = row - v;
+    if (best && dv * dv > best_d2 && row > v) {
+      break;  // Every lower row is farther still.
+    }
+    for (const Interval* it = ReachBegin(row); it != ReachEnd(row); ++it) {
+      const int col = std::clamp(u, it->lo, it->hi);
+      const long long du = col - u;
+      const long long d2 = du * du + dv * dv;
+      if (!best || d2 < best_d2) {
+        best = Pixel{col, row};
+        best_d2 = d2;
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace povbench::povnav

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "world/sensors/camera_model.h"
@@ -64,6 +65,16 @@ class FreeSpace {
   const Interval* ReachEnd(int v) const;
   bool WideEnough(int v, int u) const;
   bool Reachable(int v, int u) const;
+
+  // A pixel of the image, (column, row).
+  struct Pixel {
+    int u = 0;
+    int v = 0;
+  };
+  // The reachable pixel nearest (u, v) in the image (Euclidean distance
+  // between pixel centres), or nullopt when nothing is reachable (blocked).
+  // Ties go to the higher row (the farther ground), then the left column.
+  std::optional<Pixel> NearestReachable(int u, int v) const;
 
  private:
   // The steps of Compute, each on the row being swept (bottom row up).

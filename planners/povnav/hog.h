@@ -1,11 +1,13 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "planners/povnav/objectives.h"
+#include "planners/povnav/planning_frame.h"
 
 namespace povbench::povnav {
 
@@ -37,5 +39,18 @@ std::optional<size_t> SelectHog(
     const std::vector<size_t>& candidates, const Eigen::Vector2d& pog,
     double diagonal, const HogWeights& weights,
     const std::optional<Eigen::Vector2d>& previous = std::nullopt);
+
+// Eq. 5's argmin over every pixel of I^N (rows psi(u) to H - 1 of every
+// column), the reading without the Pareto step. `eligible` may exclude
+// pixels (by their planning-frame point). Exact: each column's cost is
+// bounded from below (its f1 by the arc of bearings it spans, its distances
+// by the nearest point of its segment), and columns are searched in order
+// of their bound until no bound can beat the best pixel found. Ties: the
+// higher row, then the left column. nullopt when no pixel is eligible.
+std::optional<HorizonPixel> BestPixelOfImage(
+    const std::vector<int>& psi, const PlanningFrame& frame, double goal_angle,
+    const Eigen::Vector2d& pog, const HogWeights& weights,
+    const std::optional<Eigen::Vector2d>& previous,
+    const std::function<bool(const Eigen::Vector2d&)>& eligible);
 
 }  // namespace povbench::povnav

@@ -8,12 +8,14 @@ const ConfigTable<PovNavConfig>& PovNavConfig::Table() {
       ConfigTable<C>()
           .Choice("variant", &C::variant,
                   {{"full", PovNavVariant::kFull},
+                   {"reachable_member", PovNavVariant::kReachableMember},
                    {"no_pareto", PovNavVariant::kNoPareto},
                    {"pog", PovNavVariant::kPog},
                    {"hog_direct", PovNavVariant::kHogDirect}},
-                  "full: the paper; no_pareto: HOG over all of I^N; "
-                  "pog: steer at the POG; hog_direct: steer at the HOG "
-                  "without the path")
+                  "full: the paper (eq. 5's HOG, the path toward it); "
+                  "reachable_member: the best Pareto member a safe path "
+                  "reaches; no_pareto: HOG over all of I^N; pog: steer at "
+                  "the POG; hog_direct: steer at the HOG without the path")
           .Number("w1", &C::w1, 0.0, 100.0,
                   "HOG weight of the deviation f1 / pi")
           .Number("w2", &C::w2, 0.0, 100.0,
@@ -29,8 +31,10 @@ const ConfigTable<PovNavConfig>& PovNavConfig::Table() {
           .Number("lambda0", &C::lambda0, 0.3, 50.0,
                   "m: safe proximity, full speed beyond (as pixels "
                   "through the calibration)")
-          .Number("lambda_stop", &C::lambda_stop, 0.3, 50.0,
-                  "m: proximity at which v reaches 0")
+          .Number("lambda_stop", &C::lambda_stop, 0.0, 50.0,
+                  "m: proximity at which v reaches 0 (0: the image's "
+                  "bottom edge; else the ground this far ahead must be in "
+                  "view)")
           .Number("k_p", &C::k_p, 0.0, 50.0,
                   "rate (1/s) at which the servo closes phi")
           .Number("k_d", &C::k_d, 0.0, 10.0, "omega per rad/s of dphi/dt")
@@ -53,10 +57,10 @@ const ConfigTable<PovNavConfig>& PovNavConfig::Table() {
                   "addition: m, the HOG must lie at least this far (as a "
                   "pixel distance through the calibration; 0: off)")
           .Boolean("feasible_pareto", &C::feasible_pareto,
-                   "addition: the Pareto set over the footprint-feasible "
-                   "horizon pixels (false: the paper's Remark 1, the whole "
-                   "horizon, then the best-scoring member a safe path "
-                   "reaches)")
+                   "a reading: the decision space is the footprint-"
+                   "feasible pixels only, so the Pareto set (or no_pareto's "
+                   "argmin) is taken over pixels a safe path reaches "
+                   "(false: the paper's Remark 1, the whole horizon)")
           .Boolean("servo_jacobian", &C::servo_jacobian,
                    "addition: divide omega by |dphi/dyaw| from the "
                    "calibration (false: the plain PD on phi)")

@@ -5,12 +5,28 @@
 
 namespace povbench {
 
-// POVNav's variants, for ablations:
-//   full        the paper's planner: Pareto set -> HOG -> visual path
-//   no_pareto   the HOG over all of I^N (every reachable navigable pixel)
-//   pog         steer straight at the POG (no HOG, no path)
-//   hog_direct  steer straight at the HOG, without the path
-enum class PovNavVariant { kFull, kNoPareto, kPog, kHogDirect };
+// POVNav's variants: the paper's reading, the other fair readings of it
+// (planners/povnav/README.md argues each against the paper's sentences),
+// and ablations:
+//   full              the paper: eq. 5's HOG over the whole horizon's
+//                     Pareto set; the visual path runs through the
+//                     footprint-safe region toward it, ending at the
+//                     reachable pixel nearest the HOG when the HOG itself
+//                     is out of reach
+//   reachable_member  the HOG is the best-scoring Pareto member whose own
+//                     horizon pixel a footprint-safe path reaches (the
+//                     rule povnav followed before)
+//   no_pareto         eq. 5's argmin over all of I^N, no Pareto step; the
+//                     path as in `full`
+//   pog               steer straight at the POG (no HOG, no path)
+//   hog_direct        steer straight at the HOG, without the path
+enum class PovNavVariant {
+  kFull,
+  kReachableMember,
+  kNoPareto,
+  kPog,
+  kHogDirect
+};
 
 // POVNav's parameters; Table() documents each (see also
 // planners/povnav/README.md). Distances in metres become the paper's
@@ -26,7 +42,7 @@ struct PovNavConfig {
   int max_shift = 3;
   double lookahead = 1.5;    // m
   double lambda0 = 2.5;      // m
-  double lambda_stop = 0.6;  // m
+  double lambda_stop = 0.0;  // m; 0: the image's bottom edge
   double k_p = 0.8;          // 1/s
   double k_d = 0.2;
   double tau = 0.2;  // s
@@ -40,7 +56,7 @@ struct PovNavConfig {
   // povbench's additions, each off by default (the paper's planner).
   double w_persist = 0.0;          // HOG persistence
   double min_subgoal = 0.0;        // m; 0: any horizon pixel is a sub-goal
-  bool feasible_pareto = false;    // Pareto set over feasible pixels only
+  bool feasible_pareto = false;    // The decision space: feasible pixels only
   bool servo_jacobian = false;     // calibrated interaction term in omega
   double phi_stop = 0.0;           // rad; 0: v does not slow with |phi|
   double min_turn_radius = 0.0;    // m; 0: off

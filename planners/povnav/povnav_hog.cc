@@ -4,6 +4,7 @@
 
 #include "planners/povnav/features.h"
 #include "planners/povnav/goal_corridor.h"
+#include "planners/povnav/hog.h"
 #include "planners/povnav/objectives.h"
 #include "planners/povnav/pareto.h"
 #include "planners/povnav/povnav_planner.h"
@@ -26,11 +27,33 @@ TraceColor Rgb(uint8_t r, uint8_t g, uint8_t b) {
 
 bool PovNavPlanner::Feasible(const HorizonPixel& px,
                              const std::optional<Vector2d>& previous) const {
-  // Wide enough for the footprint at its row; for the full planner also
-  // reachable by a safe visual path.
+  // Reachable by a safe visual path; for the HOG steered at without a path,
+  // wide enough for the footprint at its row.
   return FarEnough(px.p, previous) &&
-         (config_.variant == Variant::kFull ? free_.Reachable(px.v, px.u)
-                                            : free_.WideEnough(px.v, px.u));
+         (config_.variant == Variant::kHogDirect ? free_.WideEnough(px.v, px.u)
+                                                 : free_.Reachable(px.v, px.u));
+}
+
+std::optional<size_t> PovNavPlanner::ParetoHog(
+    const Pog& pog, const std::optional<Vector2d>& previous,
+    std::vector<HorizonPixel>* pixels, std::vector<size_t>* pareto) const {
+  *pixels = HorizonPixels(psi_, frame_, pog.angle);
+  std::vector<Objectives> objectives;
+  for (const HorizonPixel& px : *pixels) {
+    objectives.push_back({px.f1, px.f2});
+  }
+  *pareto = ParetoOptimal(objectives);
+  // Eq. 5 over the whole Pareto set (Remark 1); the footprint plays no part
+  // in the choice, only in the path toward it. min_subgoal (an addition)
+  // may rule members out.
+  std::vector<size_t> candidates;
+  for (size_t i : *pareto) {
+    if (FarEnough((*pixels)[i].p, previous)) {
+      candidates.push_back(i);
+    }
+  }
+  return SelectHog(*pixels, candidates, pog.point, frame_.Diagonal(), weights_,
+                   previous);
 }
 
 std::optional<size_t> PovNavPlanner::ParetoThenReachable(
@@ -42,8 +65,8 @@ std::optional<size_t> PovNavPlanner::ParetoThenReachable(
     objectives.push_back({px.f1, px.f2});
   }
   *pareto = ParetoOptimal(objectives);
-  // Eq. 5 ranks the whole Pareto set; the footprint only chooses among its
-  // members, best first (ties: the leftmost).
+  // The reading reachable_member: eq. 5 ranks the whole Pareto set and the
+  // footprint chooses among its members, best first (ties: the leftmost).
   std::vector<double> cost(pareto->size());
   for (size_t k = 0; k < pareto->size(); ++k) {
     const HorizonPixel& px = (*pixels)[(*pareto)[k]];
@@ -62,6 +85,31 @@ std::optional<size_t> PovNavPlanner::ParetoThenReachable(
   return std::nullopt;
 }
 
+std::optional<size_t> PovNavPlanner::SelectByReading(
+    const Pog& pog, const std::optional<Vector2d>& previous,
+    std::vector<HorizonPixel>* pixels, std::vector<size_t>* shown) const {
+  const Vector2d& target = pog.point;
+  if (config_.variant == Variant::kNoPareto && !config_.feasible_pareto) {
+    const auto best = BestPixelOfImage(
+        psi_, frame_, pog.angle, target, weights_, previous,
+        [&](const Vector2d& p) { return FarEnough(p, previous); });
+    if (!best) {
+      return std::nullopt;
+    }
+    pixels->push_back(*best);
+    return 0;
+  }
+  if (config_.variant == Variant::kNoPareto || config_.feasible_pareto) {
+    *shown = FeasibleCandidates(pog.angle, previous, pixels);
+    return SelectHog(*pixels, *shown, target, frame_.Diagonal(), weights_,
+                     previous);
+  }
+  if (config_.variant == Variant::kReachableMember) {
+    return ParetoThenReachable(pog, previous, pixels, shown);
+  }
+  return ParetoHog(pog, previous, pixels, shown);
+}
+
 std::optional<HorizonPixel> PovNavPlanner::ChooseHog(const Pog& pog,
                                                      const Observation& o,
                                                      PlannerTrace* trace) {
@@ -72,14 +120,8 @@ std::optional<HorizonPixel> PovNavPlanner::ChooseHog(const Pog& pog,
       remember ? PredictPreviousHog(o) : std::nullopt;
   std::vector<HorizonPixel> pixels;
   std::vector<size_t> shown;  // The Pareto set, for the trace.
-  std::optional<size_t> hog;
-  if (config_.variant == Variant::kNoPareto || config_.feasible_pareto) {
-    shown = FeasibleCandidates(pog.angle, previous, &pixels);
-    hog = SelectHog(pixels, shown, pog.point, frame_.Diagonal(), weights_,
-                    previous);
-  } else {
-    hog = ParetoThenReachable(pog, previous, &pixels, &shown);
-  }
+  const std::optional<size_t> hog =
+      SelectByReading(pog, previous, &pixels, &shown);
   if (!hog) {
     return std::nullopt;
   }
@@ -111,7 +153,8 @@ std::vector<size_t> PovNavPlanner::FeasibleCandidates(
     std::vector<HorizonPixel>* pixels) const {
   std::vector<size_t> candidates;
   if (config_.variant == Variant::kNoPareto) {
-    // Ablation: every reachable pixel of I^N is a candidate.
+    // The decision space of no_pareto with feasible_pareto: every
+    // reachable pixel of I^N is a candidate.
     for (int v = free_.top_row(); v < frame_.height && !free_.blocked(); ++v) {
       for (const Interval* it = free_.ReachBegin(v); it != free_.ReachEnd(v);
            ++it) {
@@ -137,9 +180,7 @@ std::vector<size_t> PovNavPlanner::FeasibleCandidates(
   std::vector<Objectives> objectives;
   for (size_t i = 0; i < pixels->size(); ++i) {
     const HorizonPixel& px = (*pixels)[i];
-    // Wide enough for the footprint at its row; for the full planner also
-    // reachable by a safe visual path: the Pareto set is taken over the
-    // feasible decisions.
+    // The Pareto set is taken over the feasible decisions only.
     if (Feasible(px, previous)) {
       feasible.push_back(i);
       objectives.push_back({px.f1, px.f2});

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "planners/povnav/features.h"
 #include "planners/povnav/goal_corridor.h"
@@ -20,22 +22,64 @@ using namespace povnav;  // NOLINT: the stages read better unqualified here.
 
 namespace {
 
-// Pixel distance from p^s of the ground `forward` metres ahead on the
-// centre line: how proximities in metres become the paper's pixels.
-double ProximityPixels(const CameraModel& camera, const PlanningFrame& frame,
-                       double forward) {
+// The ground the camera sees straight ahead, as "from NEAR m to FAR m" (or
+// "to the horizon" when the top row sees no ground), for messages.
+std::string VisibleGround(const CameraModel& camera) {
+  char text[96];
+  const auto near = camera.GroundPoint(0.5 * camera.width(), camera.height());
+  const auto far = camera.GroundPoint(0.5 * camera.width(), 0.0);
+  if (!near) {
+    return "no ground at all";
+  }
+  if (far) {
+    std::snprintf(text, sizeof text, "the ground from %.3g m to %.3g m ahead",
+                  near->x(), far->x());
+  } else {
+    std::snprintf(text, sizeof text, "the ground from %.3g m ahead", near->x());
+  }
+  return text;
+}
+
+// The row (continuous v) that sees the ground `forward` metres ahead on the
+// centre line. A threshold in metres must mean what it says: ground the
+// camera does not see (the blind zone before the bumper, or beyond the
+// image's top) is refused, naming the parameter, rather than silently
+// becoming the image's edge.
+double VisibleRow(const CameraModel& camera, double forward,
+                  const std::string& name) {
   const auto row = camera.RowOfGroundForward(forward);
-  if (!row) {
+  if (!row || *row > camera.height() || *row < 0.0) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", forward);
+    throw ParamError(name, std::string(value) +
+                               " m is not in view: the camera sees " +
+                               VisibleGround(camera));
+  }
+  return *row;
+}
+
+// Pixel distance from p^s of the ground `forward` metres ahead on the
+// centre line: how proximities in metres become the paper's pixels. 0 m is
+// the image's bottom edge (0 px); other distances must be in view.
+double ProximityPixels(const CameraModel& camera, const PlanningFrame& frame,
+                       double forward, const std::string& name) {
+  if (forward == 0.0) {
     return 0.0;
   }
-  return std::max(0.0, frame.v_s - *row);
+  return std::max(0.0, frame.v_s - VisibleRow(camera, forward, name));
 }
 
 ServoGains Gains(const PovNavConfig& p, const PlannerContext& c,
                  const PlanningFrame& frame) {
   ServoGains g;
-  g.lambda0 = ProximityPixels(c.camera, frame, p.lambda0);
-  g.lambda_stop = ProximityPixels(c.camera, frame, p.lambda_stop);
+  g.lambda0 = ProximityPixels(c.camera, frame, p.lambda0, "lambda0");
+  g.lambda_stop =
+      ProximityPixels(c.camera, frame, p.lambda_stop, "lambda_stop");
+  if (g.lambda_stop >= g.lambda0) {
+    throw ParamError("lambda_stop",
+                     "must lie nearer than lambda0 (the servo slows from "
+                     "lambda0 down to a stop at lambda_stop)");
+  }
   g.phi_stop = p.phi_stop;
   g.k_p = p.k_p;
   g.k_d = p.k_d;
@@ -60,11 +104,14 @@ TraceColor Rgb(uint8_t r, uint8_t g, uint8_t b) {
 }  // namespace
 
 std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
-  // povnav: the paper's planner. povnav+: povbench's improved POVNav, every
-  // addition on (planners/povnav/README.md says what each does), and the
-  // stop distance it was built with (its tuning grid, like povnav's, chose
-  // w2 = 1 and k_p = 0.8 on the tuning maps; lambda_stop was not in it).
+  // povnav: the paper's planner, its closest reading. The other fair
+  // readings of the paper (planners/povnav/README.md argues each), named
+  // for suites (not run by bare scenarios). povnav+: povbench's improved
+  // POVNav (planners/povnav/README.md says what each addition does).
   return {{"povnav"},
+          {"povnav-reachable", {{"variant", "reachable_member"}}, false},
+          {"povnav-feasible", {{"feasible_pareto", true}}, false},
+          {"povnav-no-pareto", {{"variant", "no_pareto"}}, false},
           {"povnav+",
            {{"w_persist", 0.5},
             {"min_subgoal", 1.5},
@@ -94,14 +141,13 @@ PovNavPlanner::PovNavPlanner(const Config& config,
       mask_filter_(config.mask.mask_median),
       memory_(config.safety_memory, kMemoryRange),
       servo_(Gains(config, context, frame_)),
-      min_hog_distance_(
-          ProximityPixels(context.camera, frame_, config.min_subgoal)),
-      lambda_stop_px_(
-          ProximityPixels(context.camera, frame_, config.lambda_stop)),
-      lambda_free_px_(ProximityPixels(context.camera, frame_, config.lambda0)) {
+      min_hog_distance_(ProximityPixels(context.camera, frame_,
+                                        config.min_subgoal, "min_subgoal")),
+      lambda_stop_px_(servo_.gains().lambda_stop),
+      lambda_free_px_(servo_.gains().lambda0),
+      lookahead_row_(static_cast<int>(std::floor(
+          VisibleRow(context.camera, config.lookahead, "lookahead")))) {
   governor_.horizon = config.safety_horizon;
-  const auto row = context.camera.RowOfGroundForward(config.lookahead);
-  lookahead_row_ = row ? static_cast<int>(std::floor(*row)) : 0;
 }
 
 PlannerNeeds PovNavPlanner::needs() const {
@@ -180,10 +226,27 @@ Action PovNavPlanner::FollowHog(const HorizonPixel& target, double lambda,
   double phi = PlanningAngle(target.p);
   Vector2d aim(target.u + 0.5, target.v + 0.5);  // Image point phi is of.
   if (config_.variant != Variant::kHogDirect) {
+    // The path runs toward the HOG through the footprint-safe region and
+    // ends at the HOG, or at the reachable pixel nearest it when the HOG
+    // itself is out of the footprint's reach; blocked only when nothing is
+    // reachable at all.
+    const auto end = free_.Reachable(target.v, target.u)
+                         ? std::optional<FreeSpace::Pixel>({target.u, target.v})
+                         : free_.NearestReachable(target.u, target.v);
+    if (!end) {
+      return Blocked(theta, trace);
+    }
     const auto path =
-        PlanVisualPath(free_, frame_, target.u, target.v, clearance_.obstacle);
+        PlanVisualPath(free_, frame_, end->u, end->v, clearance_.obstacle);
     if (!path) {
       return Blocked(theta, trace);
+    }
+    if (trace != nullptr && (end->u != target.u || end->v != target.v)) {
+      trace->points.push_back({"path_end",
+                               TraceFrame::kImage,
+                               {end->u + 0.5, end->v + 0.5},
+                               Rgb(0, 200, 200),
+                               5});
     }
     Vector2d lookahead;
     phi = Alignment(*path, frame_, lookahead_row_, &free_, &lookahead);

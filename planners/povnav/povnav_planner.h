@@ -62,8 +62,20 @@ class PovNavPlanner : public Planner {
   std::vector<size_t> FeasibleCandidates(
       double goal_angle, const std::optional<Eigen::Vector2d>& previous,
       std::vector<povnav::HorizonPixel>* pixels) const;
-  // The paper's order: the Pareto set of the whole horizon (Remark 1), then
-  // the best-scoring member (eq. 5) that the footprint can reach.
+  // The HOG of the variant's reading (an index into *pixels), with the
+  // Pareto set it came from in *shown; nullopt when there is none.
+  std::optional<size_t> SelectByReading(
+      const povnav::Pog& pog, const std::optional<Eigen::Vector2d>& previous,
+      std::vector<povnav::HorizonPixel>* pixels,
+      std::vector<size_t>* shown) const;
+  // The paper's reading: eq. 5 over the whole horizon's Pareto set (Remark
+  // 1), whatever the footprint can reach.
+  std::optional<size_t> ParetoHog(
+      const povnav::Pog& pog, const std::optional<Eigen::Vector2d>& previous,
+      std::vector<povnav::HorizonPixel>* pixels,
+      std::vector<size_t>* pareto) const;
+  // The reading reachable_member: the Pareto set of the whole horizon,
+  // then the best-scoring member (eq. 5) that the footprint can reach.
   std::optional<size_t> ParetoThenReachable(
       const povnav::Pog& pog, const std::optional<Eigen::Vector2d>& previous,
       std::vector<povnav::HorizonPixel>* pixels,
@@ -101,7 +113,6 @@ class PovNavPlanner : public Planner {
   povnav::HogWeights weights_;
   povnav::PlanningFrame frame_;
   povnav::RowClearance clearance_;
-  int lookahead_row_;
   double turn_rate_;
   MaskFilter mask_filter_;
   povnav::GovernorConfig governor_;
@@ -110,6 +121,7 @@ class PovNavPlanner : public Planner {
   double min_hog_distance_;  // px: min_subgoal as a pixel distance.
   double lambda_stop_px_;
   double lambda_free_px_;      // px: lambda0, the proximity of full speed.
+  int lookahead_row_;          // The row of the ground `lookahead` ahead.
   double blocked_side_ = 0.0;  // +1 left, -1 right while turning blocked.
   Mode mode_ = Mode::kStopped;
   std::optional<Eigen::Vector2d> previous_hog_;  // Ground point in B.

@@ -46,6 +46,7 @@ class VisualServo {
               double goal_distance = 0.0);
   void Reset() { has_previous_ = false; }
   double derivative() const { return derivative_; }
+  const ServoGains& gains() const { return gains_; }
 
  private:
   ServoGains gains_;

@@ -36,7 +36,7 @@ TEST(Config, RegistryDefaultsAreTheConfigsMembers) {
   ExpectSpecsMatchDefaults<DwaFullConfig>("dwa");
   // A few by hand, so that a default moved into the wrong member shows.
   EXPECT_EQ(PovNavConfig{}.w2, 1.0);
-  EXPECT_EQ(PovNavConfig{}.lambda_stop, 0.6);
+  EXPECT_EQ(PovNavConfig{}.lambda_stop, 0.0);
   EXPECT_EQ(IdwaConfig{}.dwa.sim_time, 1.5);
   EXPECT_EQ(DwaFullConfig{}.dwa.sim_time, 2.0);
   EXPECT_EQ(IdwaConfig{}.dwa.heading_weight, 0.2);

@@ -26,7 +26,7 @@ namespace povbench {
 namespace {
 
 // The reading the file was recorded with.
-const nlohmann::json kReading = nlohmann::json::object();
+const nlohmann::json kReading = {{"variant", "reachable_member"}};
 
 std::string Hex(double x) {
   char buffer[40];
