@@ -1,4 +1,9 @@
 add_library(povbench_povnav
+  authors/authors_config.cc
+  authors/authors_hog.cc
+  authors/authors_path.cc
+  authors/authors_planner.cc
+  authors/authors_servo.cc
   features.cc
   free_space.cc
   goal_corridor.cc
