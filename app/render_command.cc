@@ -76,6 +76,7 @@ struct Replay {
   EpisodeResult result;
   std::vector<std::vector<uchar>> ticks;  // Encoded planning composites.
   cv::Mat tick_image;                     // The asked-for tick, full size.
+  int tick_drawn = -1;                    // Which tick tick_image is.
 };
 
 class Renderer {
@@ -157,8 +158,9 @@ class Renderer {
     TickCallback on_tick;
     if (record_ticks || wanted >= 0) {
       on_tick = [&](const TickView& t) {
-        const bool keep = record_ticks || t.tick == wanted ||
-                          (wanted >= 0 && replay.tick_image.empty());
+        // Every tick up to the wanted one is drawn, so that an episode
+        // that ends before it leaves its last tick (not its first).
+        const bool keep = record_ticks || (wanted >= 0 && t.tick <= wanted);
         if (!keep) {
           return;
         }
@@ -173,6 +175,7 @@ class Renderer {
                     cv::LINE_AA);
         if (t.tick <= wanted || wanted < 0) {
           replay.tick_image = image;  // The wanted tick, or the last before.
+          replay.tick_drawn = t.tick;
         }
         if (record_ticks) {
           cv::Mat small;
@@ -472,7 +475,12 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
     const Replay replay =
         renderer.Run(*renderer.Planners(args).front(), false, tick);
     Write(out, replay.tick_image);
-    std::cout << "wrote " << out << "\n";
+    if (replay.tick_drawn < tick) {
+      std::cerr << "povbench render: --tick " << tick
+                << " is past the episode's end; drew its last tick, "
+                << replay.tick_drawn << "\n";
+    }
+    std::cout << "wrote " << out << " (tick " << replay.tick_drawn << ")\n";
     return 0;
   }
   // Video: every planner's planning images stacked beside the map.

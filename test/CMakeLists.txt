@@ -64,6 +64,7 @@ if(POVBENCH_BUILD_TESTS)
   # from the sources with the sanitizer, beside the normal build.
   file(GLOB POVBENCH_UBSAN_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/planners/povnav/*.cc
+    ${PROJECT_SOURCE_DIR}/planners/povnav/authors/*.cc
     ${PROJECT_SOURCE_DIR}/planners/vision/*.cc
     ${PROJECT_SOURCE_DIR}/planners/motion/*.cc
     ${PROJECT_SOURCE_DIR}/planners/api/params.cc

@@ -11,11 +11,14 @@ const ConfigTable<PovNavConfig>& PovNavConfig::Table() {
                    {"reachable_member", PovNavVariant::kReachableMember},
                    {"no_pareto", PovNavVariant::kNoPareto},
                    {"pog", PovNavVariant::kPog},
-                   {"hog_direct", PovNavVariant::kHogDirect}},
+                   {"hog_direct", PovNavVariant::kHogDirect},
+                   {"authors", PovNavVariant::kAuthors}},
                   "full: the paper (eq. 5's HOG, the path toward it); "
                   "reachable_member: the best Pareto member a safe path "
                   "reaches; no_pareto: HOG over all of I^N; pog: steer at "
-                  "the POG; hog_direct: steer at the HOG without the path")
+                  "the POG; hog_direct: steer at the HOG without the path; "
+                  "authors: the authors' public code's algorithm (its "
+                  "authors_* parameters)")
           .Number("w1", &C::w1, 0.0, 100.0,
                   "HOG weight of the deviation f1 / pi")
           .Number("w2", &C::w2, 0.0, 100.0,
@@ -90,7 +93,8 @@ const ConfigTable<PovNavConfig>& PovNavConfig::Table() {
                   "addition: m, a goal in view nearer than this, with a "
                   "corridor of the footprint (with margin) to it on "
                   "visible navigable ground, is driven at directly (0: "
-                  "off)");
+                  "off)")
+          .Include(&C::authors, AuthorsConfig::Table());
   return table;
 }
 

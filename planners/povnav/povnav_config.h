@@ -1,6 +1,7 @@
 #pragma once
 
 #include "planners/api/config_table.h"
+#include "planners/povnav/authors/authors_config.h"
 #include "planners/vision/mask_filter.h"
 
 namespace povbench {
@@ -20,12 +21,16 @@ namespace povbench {
 //                     path as in `full`
 //   pog               steer straight at the POG (no HOG, no path)
 //   hog_direct        steer straight at the HOG, without the path
+//   authors           the algorithm of the authors' public code instead
+//                     (planners/povnav/authors/README.md; its authors_*
+//                     parameters, and only those, apply)
 enum class PovNavVariant {
   kFull,
   kReachableMember,
   kNoPareto,
   kPog,
-  kHogDirect
+  kHogDirect,
+  kAuthors
 };
 
 // POVNav's parameters; Table() documents each (see also
@@ -66,6 +71,9 @@ struct PovNavConfig {
   double safety_horizon = 1.5;     // s
   double safety_memory = 0.0;      // s
   double final_approach = 0.0;     // m; 0: off
+
+  // The variant `authors`' own parameters.
+  AuthorsConfig authors;
 
   static const ConfigTable<PovNavConfig>& Table();
   // Throws ParamError naming the first field out of its range.

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "planners/povnav/authors/authors_planner.h"
 #include "planners/povnav/features.h"
 #include "planners/povnav/goal_corridor.h"
 #include "planners/povnav/objectives.h"
@@ -91,9 +92,13 @@ ServoGains Gains(const PovNavConfig& p, const PlannerContext& c,
   return g;
 }
 
-// `config`, once it validates.
+// `config`, once it validates, of a variant this class runs.
 const PovNavConfig& Validated(const PovNavConfig& config) {
   config.Validate();
+  if (config.variant == PovNavVariant::kAuthors) {
+    throw ParamError("variant",
+                     "authors is another planner (PovNavPlanner::Create)");
+  }
   return config;
 }
 
@@ -112,6 +117,7 @@ std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
           {"povnav-reachable", {{"variant", "reachable_member"}}, false},
           {"povnav-feasible", {{"feasible_pareto", true}}, false},
           {"povnav-no-pareto", {{"variant", "no_pareto"}}, false},
+          {"povnav-authors", {{"variant", "authors"}}, false},
           {"povnav+",
            {{"w_persist", 0.5},
             {"min_subgoal", 1.5},
@@ -126,6 +132,15 @@ std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
             {"max_speed", 10.0},
             {"goal_speed_gain", 0.0},
             {"lambda_stop", 1.0}}}};
+}
+
+std::unique_ptr<Planner> PovNavPlanner::Create(const Config& config,
+                                               const PlannerContext& context) {
+  if (config.variant == Variant::kAuthors) {
+    config.Validate();
+    return std::make_unique<AuthorsPovNavPlanner>(config.authors, context);
+  }
+  return std::make_unique<PovNavPlanner>(config, context);
 }
 
 PovNavPlanner::PovNavPlanner(const Config& config,

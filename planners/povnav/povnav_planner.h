@@ -33,6 +33,11 @@ class PovNavPlanner : public Planner {
   // Throws ParamError when `config` does not validate.
   PovNavPlanner(const Config& config, const PlannerContext& context);
   static std::vector<VariantSpec> DefaultVariants();
+  // The planner of `config`'s variant: the authors' code's algorithm
+  // (AuthorsPovNavPlanner) for `authors`, else this one. Throws ParamError
+  // when `config` does not validate.
+  static std::unique_ptr<Planner> Create(const Config& config,
+                                         const PlannerContext& context);
 
   PlannerNeeds needs() const override;
   Action Act(const Observation& observation, PlannerTrace* trace) override;

@@ -22,8 +22,13 @@ PlannerInfo Builtin(std::string type, std::string description) {
           Config::Table().Specs(),
           [](const ParamValues& values,
              const PlannerContext& context) -> std::unique_ptr<Planner> {
-            return std::make_unique<T>(Config::Table().FromJson(values.json()),
-                                       context);
+            const Config config = Config::Table().FromJson(values.json());
+            // A type whose variants are different classes makes them.
+            if constexpr (requires { T::Create(config, context); }) {
+              return T::Create(config, context);
+            } else {
+              return std::make_unique<T>(config, context);
+            }
           },
           "built-in",
           T::DefaultVariants()};
