@@ -48,7 +48,7 @@ struct PovNavConfig {
   double lookahead = 1.5;    // m
   double lambda0 = 2.5;      // m
   double lambda_stop = 0.0;  // m; 0: the image's bottom edge
-  double k_p = 0.8;          // 1/s
+  double k_p = 0.4;          // 1/s
   double k_d = 0.2;
   double tau = 0.2;  // s
   // The speed profile (the authors' code): at most max_speed, and at most

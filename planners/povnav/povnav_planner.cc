@@ -113,25 +113,17 @@ std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
   // readings of the paper (planners/povnav/README.md argues each), named
   // for suites (not run by bare scenarios). povnav+: povbench's improved
   // POVNav (planners/povnav/README.md says what each addition does).
+  // Each reading takes its own picks of the tuning grid (reports/tuning/).
   return {{"povnav"},
-          {"povnav-reachable", {{"variant", "reachable_member"}}, false},
-          {"povnav-feasible", {{"feasible_pareto", true}}, false},
-          {"povnav-no-pareto", {{"variant", "no_pareto"}}, false},
+          {"povnav-reachable",
+           {{"variant", "reachable_member"}, {"k_p", 0.8}},
+           false},
+          {"povnav-feasible", {{"feasible_pareto", true}, {"w2", 2.0}}, false},
+          {"povnav-no-pareto",
+           {{"variant", "no_pareto"}, {"w2", 2.0}, {"lambda_stop", 1.0}},
+           false},
           {"povnav-authors", {{"variant", "authors"}}, false},
-          {"povnav+",
-           {{"w_persist", 0.5},
-            {"min_subgoal", 1.5},
-            {"feasible_pareto", true},
-            {"servo_jacobian", true},
-            {"phi_stop", 1.5},
-            {"behind_hysteresis", 0.6},
-            {"blocked_turn", true},
-            {"safety", true},
-            {"safety_memory", 10.0},
-            {"final_approach", 2.5},
-            {"max_speed", 10.0},
-            {"goal_speed_gain", 0.0},
-            {"lambda_stop", 1.0}}}};
+          {"povnav+", {{"behind_hysteresis", 0.6}}}};
 }
 
 std::unique_ptr<Planner> PovNavPlanner::Create(const Config& config,

@@ -25,8 +25,16 @@
 namespace povbench {
 namespace {
 
-// The reading the file was recorded with.
-const nlohmann::json kReading = {{"variant", "reachable_member"}};
+// The reading the file was recorded with: the variant povnav-reachable's
+// parameters.
+nlohmann::json ReachableMember() {
+  for (const VariantSpec& v : PovNavPlanner::DefaultVariants()) {
+    if (v.name == "povnav-reachable") {
+      return v.params;
+    }
+  }
+  throw std::logic_error("no variant povnav-reachable");
+}
 
 std::string Hex(double x) {
   char buffer[40];
@@ -73,8 +81,8 @@ std::string RecordDecisions() {
         for (const Eigen::Vector2d& goal :
              {Eigen::Vector2d(8.0, 3.0), Eigen::Vector2d(2.0, -6.0),
               Eigen::Vector2d(-5.0, 1.0)}) {
-          PovNavPlanner planner(PovNavConfig::Table().FromJson(kReading),
-                                context);
+          PovNavPlanner planner(
+              PovNavConfig::Table().FromJson(ReachableMember()), context);
           Observation o;
           o.camera = &camera;
           o.mask = mask;
