@@ -108,6 +108,10 @@ if(POVBENCH_BUILD_TESTS)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/formats/check_schemas.py
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(FormatSchemas PROPERTIES TIMEOUT 120)
+  # The readings study's generalisation maps stay exactly as they were when
+  # they first ran (scenarios/readings/README.md).
+  add_test(NAME ReadingsMapsUnchanged
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/make_readings_maps --check)
   # The Python module (python/, docs/python.md) under Debian's interpreter:
   # Python planners against the C++ plugin, observation views, errors,
   # reports as DataFrames, Env and VectorEnv (test/python/).

@@ -122,7 +122,20 @@ std::vector<VariantSpec> PovNavPlanner::DefaultVariants() {
           {"povnav-no-pareto",
            {{"variant", "no_pareto"}, {"w2", 2.0}, {"lambda_stop", 1.0}},
            false},
+          // The authors' code, and the readings of the two details its
+          // description leaves open (planners/povnav/authors/README.md).
           {"povnav-authors", {{"variant", "authors"}}, false},
+          {"povnav-authors-deg",
+           {{"variant", "authors"}, {"authors_phi_unit", "deg"}},
+           false},
+          {"povnav-authors-steps",
+           {{"variant", "authors"}, {"authors_march_unit", "steps"}},
+           false},
+          {"povnav-authors-deg-steps",
+           {{"variant", "authors"},
+            {"authors_phi_unit", "deg"},
+            {"authors_march_unit", "steps"}},
+           false},
           {"povnav+", {{"behind_hysteresis", 0.6}}}};
 }
 
