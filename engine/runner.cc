@@ -120,6 +120,30 @@ EpisodeResult RunInProcess(const EpisodeSetup& setup,
   }
 }
 
+// Every built-in planner is made once on every scenario's camera and robot
+// before any episode runs, so that parameters a scenario cannot honour (a
+// threshold in metres its camera does not see) refuse the run with one line
+// naming the variant and the parameter, instead of failing each episode.
+// Plugins and Python planners are left to their episodes: making one runs
+// code that isolation keeps out of this process.
+void CheckBuiltinsFitScenarios(const Suite& suite,
+                               const std::vector<PreparedScenario>& scenarios) {
+  for (const PlannerVariant& variant : suite.planners) {
+    if (variant.info->origin != "built-in") {
+      continue;
+    }
+    for (const PreparedScenario& ps : scenarios) {
+      try {
+        variant.info->create(variant.values, MakePlannerContext(ps.scenario));
+      } catch (const ParamError& e) {
+        throw InputError(
+            suite.file, variant.name + "." + e.name(),
+            "on scenario " + ps.scenario.name + ": " + e.problem());
+      }
+    }
+  }
+}
+
 // Python planners always run in process: forking a process whose embedded
 // interpreter other threads may hold would deadlock the worker. Their
 // exceptions are caught as any planner's.
@@ -296,6 +320,7 @@ RunResult RunSuite(const Suite& suite, const RunOptions& options,
   }
   const int jobs = JobCount(options.jobs);
   const std::vector<PreparedScenario> scenarios = PrepareAll(suite, jobs);
+  CheckBuiltinsFitScenarios(suite, scenarios);
   context["scenarios"] = nlohmann::json::object();
   for (const PreparedScenario& ps : scenarios) {
     context["scenarios"][ps.scenario.name] =

@@ -147,6 +147,29 @@ TEST(BadInputs, RenderErrorsAreInputErrors) {
       "cannot write \".xyz\"");
 }
 
+TEST(BadInputs, ThresholdsTheCameraCannotSeeRefuseTheRunUpFront) {
+  // The paper's camera sees the ground from 0.853 m ahead: a stop at 0.6 m
+  // would silently mean the image's edge.
+  const std::string dir = testing::TempDir("blind");
+  const auto r = Expect2("run " + kEnv1 +
+                             " --planners povnav --param "
+                             "povnav.lambda_stop=0.6 --out " +
+                             dir + "/r.json",
+                         "povnav.lambda_stop: on scenario env1: 0.6 m is "
+                         "not in view: the camera sees the ground from "
+                         "0.853 m ahead");
+  EXPECT_FALSE(fs::exists(dir + "/r.json"));
+  // A higher camera's blind zone reaches past povnav-no-pareto's 1 m:
+  // 0.2 + 0.8 / tan(10 + 27.443 degrees) = 1.2449 m.
+  Write(dir + "/suite.json", R"({"schema": "povbench.suite/1", "name": "b",
+      "scenarios": [")" + kEnv1 + R"("],
+      "planners": [{"name": "povnav-no-pareto", "type": "povnav"}],
+      "overrides": {"camera": {"mount_height": 0.8}}})");
+  Expect2("run " + dir + "/suite.json --out " + dir + "/r.json",
+          "povnav-no-pareto.lambda_stop: on scenario env1: 1 m is not in "
+          "view: the camera sees the ground from 1.24 m ahead");
+}
+
 TEST(BadInputs, PlannerListsMustNameEachPlannerOnce) {
   const std::string dir = testing::TempDir("planners");
   Expect2("run " + kEnv1 + " --planners povnav,povnav --out " + dir + "/r.json",
