@@ -147,6 +147,23 @@ std::map<std::string, double> PairSuccessProbabilities(
   return out;
 }
 
+std::map<std::string, double> PairMeanPathOfSuccesses(
+    const std::vector<const EpisodeResult*>& episodes) {
+  std::map<std::string, Tally> tally;
+  for (const EpisodeResult* e : episodes) {
+    if (e->success()) {
+      Tally& t = tally[PairKey(*e)];
+      t.sum += e->path_length_m;
+      t.count += 1.0;
+    }
+  }
+  std::map<std::string, double> out;
+  for (const auto& [key, t] : tally) {
+    out[key] = t.sum / t.count;
+  }
+  return out;
+}
+
 double SignFlipPermutationP(const std::vector<double>& differences,
                             uint64_t seed, int draws, Tail tail) {
   std::vector<double> d;

@@ -43,6 +43,11 @@ int MostTrialsPerPair(const std::vector<const EpisodeResult*>& episodes);
 std::map<std::string, double> PairSuccessProbabilities(
     const std::vector<const EpisodeResult*>& episodes);
 
+// Each pair's mean path length over its successful trials, by PairKey(),
+// for the pairs with at least one success.
+std::map<std::string, double> PairMeanPathOfSuccesses(
+    const std::vector<const EpisodeResult*>& episodes);
+
 // A paired sign-flip permutation test on per-pair differences: the share
 // of random sign patterns whose sum is at least as extreme as the
 // observed one, two-sided (|sum| at least as large) or kBelow (sum at

@@ -72,6 +72,12 @@ struct Comparison {
   int tested_pairs = 0;
   double pair_success_diff = 0.0;
   double permutation_p = 1.0;
+  // Path length on the pairs: each pair's mean over the trials it
+  // completed, on the pairs both completed at least once; the mean of a's
+  // minus b's, by the same sign-flip permutation test.
+  int path_pairs = 0;
+  double pair_path_diff_m = 0.0;
+  double pair_path_permutation_p = 1.0;
 };
 
 struct Report {

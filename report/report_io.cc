@@ -89,6 +89,9 @@ nlohmann::json ToJson(const Report& report, TrajectoryForm form) {
       comparisons.back()["tested_pairs"] = c.tested_pairs;
       comparisons.back()["pair_success_diff"] = c.pair_success_diff;
       comparisons.back()["permutation_p"] = c.permutation_p;
+      comparisons.back()["path_pairs"] = c.path_pairs;
+      comparisons.back()["pair_path_diff_m"] = c.pair_path_diff_m;
+      comparisons.back()["pair_path_permutation_p"] = c.pair_path_permutation_p;
     }
   }
   j["comparisons"] = std::move(comparisons);

@@ -155,8 +155,22 @@ void ComparePairs(const std::map<std::string, const EpisodeResult*>& of_a,
     sum += d;
   }
   c->pair_success_diff = differences.empty() ? 0.0 : sum / differences.size();
-  c->permutation_p = SignFlipPermutationP(
-      differences, HashString(c->scenario + "\x1f" + c->a + "\x1f" + c->b));
+  const uint64_t seed = HashString(c->scenario + "\x1f" + c->a + "\x1f" + c->b);
+  c->permutation_p = SignFlipPermutationP(differences, seed);
+  // Path length by pair, over the pairs both completed at least once.
+  const std::map<std::string, double> la = PairMeanPathOfSuccesses(a);
+  const std::map<std::string, double> lb = PairMeanPathOfSuccesses(b);
+  std::vector<double> paths;
+  double path_sum = 0.0;
+  for (const auto& [pair, l] : la) {
+    if (const auto it = lb.find(pair); it != lb.end()) {
+      paths.push_back(l - it->second);
+      path_sum += paths.back();
+    }
+  }
+  c->path_pairs = static_cast<int>(paths.size());
+  c->pair_path_diff_m = paths.empty() ? 0.0 : path_sum / paths.size();
+  c->pair_path_permutation_p = SignFlipPermutationP(paths, seed + 1);
 }
 
 Comparison Compare(const std::string& scenario, const std::string& a,

@@ -536,7 +536,8 @@ std::string TestsTable(const Report& report, TableFormat format) {
       "Scenario",  "A vs B",    repeats ? "Trials" : "Pairs", "A only / B only",
       "McNemar p", "Both done", "Path A-B median m",          "Wilcoxon p"};
   if (repeats) {
-    header.insert(header.end(), {"Pair success A-B", "Permutation p"});
+    header.insert(header.end(), {"Pair success A-B", "Permutation p",
+                                 "Pair path A-B m", "Path permutation p"});
   }
   std::vector<bool> numeric(header.size(), true);
   numeric[0] = numeric[1] = false;
@@ -561,6 +562,12 @@ std::string TestsTable(const Report& report, TableFormat format) {
       rows.back().push_back({Fixed(c.pair_success_diff, 3) + " (" +
                              std::to_string(c.tested_pairs) + ")"});
       rows.back().push_back({PValue(c.permutation_p)});
+      rows.back().push_back({c.path_pairs > 0
+                                 ? Fixed(c.pair_path_diff_m, 2) + " (" +
+                                       std::to_string(c.path_pairs) + ")"
+                                 : "-"});
+      rows.back().push_back(
+          {c.path_pairs > 0 ? PValue(c.pair_path_permutation_p) : "-"});
     }
   }
   return Render(header, rows, format, numeric, starts);
@@ -581,9 +588,10 @@ std::string FormatTables(const Report& report, TableFormat format,
           "Wilcoxon's signed-rank test on path length over the pairs both "
           "completed" +
           std::string(ComparesRepeats(report)
-                          ? "; with repeats the test of record is the paired "
-                            "sign-flip permutation test on per-pair success "
-                            "probabilities (last columns)"
+                          ? "; with repeats the tests of record are the "
+                            "paired sign-flip permutation tests on per-pair "
+                            "success probabilities and on per-pair mean path "
+                            "lengths (last columns)"
                           : "") +
           ".</p>\n";
     }
@@ -594,9 +602,12 @@ std::string FormatTables(const Report& report, TableFormat format,
       if (ComparesRepeats(report)) {
         out +=
             "With repeats, McNemar and Wilcoxon count trials, which are not "
-            "independent; the test of record is the paired sign-flip "
-            "permutation test on per-pair success probabilities (last "
-            "columns: their mean difference over the pairs, and p).\n\n";
+            "independent; the tests of record are the paired sign-flip "
+            "permutation tests on the pairs (last columns): on per-pair "
+            "success probabilities, and on per-pair mean path lengths over "
+            "the trials each completed (the pairs both completed at least "
+            "once): the mean difference over the pairs (their number), and "
+            "p.\n\n";
       }
     }
     out += TestsTable(report, format);

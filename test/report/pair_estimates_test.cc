@@ -1,6 +1,8 @@
 // Pair-level estimates on hand-made trials.
 #include "report/pair_estimates.h"
 
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include "report/report.h"
@@ -110,6 +112,57 @@ TEST(SignFlipPermutation, MonteCarloBeyondSixteenMatchesTheExactTail) {
   }
   EXPECT_NEAR(SignFlipPermutationP(skewed, 11, 10000), 2.0 * 60460 / 1048576,
               0.0128);
+}
+
+}  // namespace
+}  // namespace povbench
+
+namespace povbench {
+namespace {
+
+EpisodeResult PathTrial(const std::string& planner, int pair, int repeat,
+                        double path) {
+  EpisodeResult e;
+  e.scenario = "s";
+  e.pair = pair;
+  e.repeat = repeat;
+  e.planner = planner;
+  e.outcome = path > 0.0 ? Outcome::kSuccess : Outcome::kTimeout;
+  e.path_length_m = path > 0.0 ? path : 3.0;
+  return e;
+}
+
+TEST(PairEstimates, PathLengthIsComparedOnThePairs) {
+  // Two trials a pair (a path of 0: that trial failed). Per pair, the mean
+  // path over the trials completed: pair 0: a (10 + 12) / 2 = 11, b 13:
+  // -2; pair 1: a 9, b 10: -1; pair 2: a never completes, left out; pair
+  // 3: a 20, b 19.5: +0.5. Mean difference -2.5 / 3. The exact sign-flip
+  // test over the 8 patterns of (2, 1, 0.5): |sum| >= 2.5 for +-3.5 and
+  // +-2.5, 4 of 8: p = 0.5.
+  Report r;
+  for (const auto& [pair, a0, a1, b0, b1] :
+       std::vector<std::tuple<int, double, double, double, double>>{
+           {0, 10, 12, 13, 0},
+           {1, 9, 0, 10, 10},
+           {2, 0, 0, 8, 8},
+           {3, 20, 20, 19.5, 19.5}}) {
+    r.episodes.push_back(PathTrial("a", pair, 0, a0));
+    r.episodes.push_back(PathTrial("a", pair, 1, a1));
+    r.episodes.push_back(PathTrial("b", pair, 0, b0));
+    r.episodes.push_back(PathTrial("b", pair, 1, b1));
+  }
+  Summarize(&r);
+  const Comparison* c = nullptr;
+  for (const Comparison& x : r.comparisons) {
+    if (x.scenario == "s" && x.a == "a" && x.b == "b") {
+      c = &x;
+    }
+  }
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->repeats, 2);
+  EXPECT_EQ(c->path_pairs, 3);
+  EXPECT_DOUBLE_EQ(c->pair_path_diff_m, -2.5 / 3.0);
+  EXPECT_DOUBLE_EQ(c->pair_path_permutation_p, 0.5);
 }
 
 }  // namespace
