@@ -28,6 +28,7 @@ add_library(povbench_python_bindings OBJECT
   bind_all.cc
   bind_env.cc
   bind_run.cc
+  bind_stats.cc
   env_core.cc
   py_observation.cc
   python_planner.cc

@@ -8,5 +8,6 @@ namespace povbench {
 // environments.
 void BindAll(pybind11::module_& m);
 void BindEnv(pybind11::module_& m);
+void BindStats(pybind11::module_& m);
 
 }  // namespace povbench

@@ -102,18 +102,36 @@ TEST_P(AroundAWall, GoesAroundAWallOfTrees) {
 INSTANTIATE_TEST_SUITE_P(Planners, EightDirections,
                          ::testing::Values("povnav", "povnav+", "i-dwa",
                                            "i-dwa+", "dwa-full"));
-// The paper's POVNav is left out on purpose: facing the row's middle its
-// Pareto set lies in the gaps between the trees, too narrow for the
-// footprint, and the paper's rules have nothing to take it round an end
-// (it ends stuck; planners/povnav/README.md). povnav+'s additions do.
+// The paper's POVNav and today's povnav+ are left out on purpose: facing
+// the row's middle, the HOG lies in a gap between the trees too narrow for
+// the footprint, the path ends before it, and the paper's rules have
+// nothing to take the robot round an end (it ends stuck;
+// planners/povnav/README.md). The additions povnav+ had before it was
+// rebuilt on the paper's reading (every one on, k_p 0.8) do go round; on
+// the tuning maps they did not help, so povnav+ dropped them.
 // This tests that the mechanisms can go round, not that the tuned defaults
 // do: with the values the tuning maps chose, i-dwa's 1.5 s arcs end stuck
-// in front of the row (2 s arcs see round its end) and povnav+ with w2 = 1
-// grazes a tree passing the end off-centre (w2 = 2 keeps further from it);
-// planners/idwa/README.md and planners/povnav/README.md say so.
+// in front of the row (2 s arcs see round its end), and with w2 = 1 the
+// additions graze a tree passing the end off-centre (w2 = 2 keeps further
+// from it); planners/idwa/README.md and planners/povnav/README.md say so.
 INSTANTIATE_TEST_SUITE_P(
     Planners, AroundAWall,
-    ::testing::Values(WallCase{"povnav+", {{"w2", 2.0}}},
+    ::testing::Values(WallCase{"povnav",  // With the additions of before.
+                               {{"w2", 2.0},
+                                {"k_p", 0.8},
+                                {"w_persist", 0.5},
+                                {"min_subgoal", 1.5},
+                                {"feasible_pareto", true},
+                                {"servo_jacobian", true},
+                                {"phi_stop", 1.5},
+                                {"behind_hysteresis", 0.6},
+                                {"blocked_turn", true},
+                                {"safety", true},
+                                {"safety_memory", 10.0},
+                                {"final_approach", 2.5},
+                                {"max_speed", 10.0},
+                                {"goal_speed_gain", 0.0},
+                                {"lambda_stop", 1.0}}},
                       WallCase{"i-dwa", {{"sim_time", 2.0}}},
                       WallCase{"i-dwa+", {}}, WallCase{"dwa-full", {}}),
     [](const ::testing::TestParamInfo<WallCase>& info) {

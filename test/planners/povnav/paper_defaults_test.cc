@@ -1,6 +1,8 @@
 // `povnav` and `i-dwa` are the paper's planners: their default
 // configurations have every povbench addition off, and the `+` variants
 // switch each of them on.
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "planners/idwa/idwa_planner.h"
@@ -44,20 +46,43 @@ TEST(PaperDefaults, PovNavHasEveryAdditionOff) {
   EXPECT_TRUE(variants.front().params.empty());
 }
 
-TEST(PaperDefaults, PovNavPlusSwitchesEachAdditionOn) {
-  const PovNavConfig plus = PovNavConfig::Table().FromJson(
-      Variant(PovNavPlanner::DefaultVariants(), "povnav+").params);
-  EXPECT_GT(plus.w_persist, 0.0);
-  EXPECT_GT(plus.min_subgoal, 0.0);
-  EXPECT_TRUE(plus.feasible_pareto);
-  EXPECT_TRUE(plus.servo_jacobian);
-  EXPECT_GT(plus.phi_stop, 0.0);
-  EXPECT_GT(plus.behind_hysteresis, 0.0);
-  EXPECT_TRUE(plus.blocked_turn);
-  EXPECT_TRUE(plus.safety);
-  EXPECT_GT(plus.safety_memory, 0.0);
-  EXPECT_GT(plus.final_approach, 0.0);
-  EXPECT_EQ(plus.goal_speed_gain, 0.0);
+TEST(PaperDefaults, PovNavPlusIsThePaperReadingWithTheAdditionsKept) {
+  // povnav+ is povnav with exactly the additions scripts/select_additions
+  // kept on the tuning maps (reports/tuning/povnav_plus_additions.json).
+  std::ifstream in(std::string(POVBENCH_SOURCE_DIR) +
+                   "/reports/tuning/povnav_plus_additions.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json kept = nlohmann::json::parse(in);
+  const nlohmann::json plus =
+      Variant(PovNavPlanner::DefaultVariants(), "povnav+").params;
+  EXPECT_EQ(plus, kept);
+  EXPECT_FALSE(plus.empty()) << "no addition kept: povnav+ would be povnav";
+  const PovNavConfig c = PovNavConfig::Table().FromJson(plus);
+  EXPECT_EQ(c.variant, PovNavVariant::kFull);
+}
+
+TEST(PaperDefaults, EachReadingIsTheFullPlannerWithOneRuleChanged) {
+  const auto variants = PovNavPlanner::DefaultVariants();
+  auto config = [&](const char* name) {
+    return PovNavConfig::Table().FromJson(Variant(variants, name).params);
+  };
+  EXPECT_EQ(config("povnav-reachable").variant,
+            PovNavVariant::kReachableMember);
+  EXPECT_TRUE(config("povnav-feasible").feasible_pareto);
+  EXPECT_EQ(config("povnav-feasible").variant, PovNavVariant::kFull);
+  EXPECT_EQ(config("povnav-no-pareto").variant, PovNavVariant::kNoPareto);
+  EXPECT_EQ(config("povnav-authors").variant, PovNavVariant::kAuthors);
+  // No reading switches an addition on.
+  for (const char* name :
+       {"povnav-reachable", "povnav-feasible", "povnav-no-pareto"}) {
+    const PovNavConfig c = config(name);
+    EXPECT_EQ(c.w_persist, 0.0) << name;
+    EXPECT_EQ(c.min_subgoal, 0.0) << name;
+    EXPECT_FALSE(c.servo_jacobian) << name;
+    EXPECT_FALSE(c.safety) << name;
+    EXPECT_EQ(c.final_approach, 0.0) << name;
+    EXPECT_EQ(c.behind_hysteresis, 0.0) << name;
+  }
 }
 
 TEST(PaperDefaults, IdwaHasNoMemoryAndIdwaPlusHasOne) {
