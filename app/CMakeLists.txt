@@ -19,9 +19,7 @@ add_library(povbench_app
   python_planners.cc
   progress.cc
   render_command.cc
-  scenario_format.cc
   run_command.cc
-  suite_changes.cc
   table_command.cc
   table_options.cc
   view_command.cc)

@@ -4,16 +4,16 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 #include "app/command_spec.h"
 #include "common/input_error.h"
 
 namespace povbench {
 
-CliArgs::CliArgs(const std::string& command,
-                 const std::vector<std::string>& argv,
-                 const std::vector<OptionSpec>& options)
-    : command_(command) {
+CliArgs::CliArgs(const CommandSpec& spec, const std::vector<std::string>& argv)
+    : command_(spec.name), usage_(spec.usage), options_(spec.options) {
+  const std::vector<OptionSpec>& options = options_;
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& arg = argv[i];
     if (arg.size() < 3 || arg.rfind("--", 0) != 0) {
@@ -61,8 +61,13 @@ CliArgs::CliArgs(const std::string& command,
   }
 }
 
-CliArgs::CliArgs(const CommandSpec& spec, const std::vector<std::string>& argv)
-    : CliArgs(spec.name, argv, spec.options) {}
+void CliArgs::FailUsage() const {
+  std::string usage;
+  for (const std::string& u : usage_) {
+    usage += (usage.empty() ? "usage: povbench " : " | povbench ") + u;
+  }
+  Fail("arguments", usage + "; see `povbench help " + command_ + "`");
+}
 
 void CliArgs::FailUsage(const std::string& problem) const {
   Fail("arguments", problem + "; see `povbench help " + command_ + "`");
@@ -89,15 +94,30 @@ std::vector<std::string> CliArgs::Values(const std::string& name) const {
   return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
-std::string CliArgs::ValueOr(const std::string& name,
-                             std::string fallback) const {
-  const auto v = Value(name);
-  return v ? *v : fallback;
+const OptionSpec& CliArgs::Declared(const std::string& name) const {
+  for (const OptionSpec& o : options_) {
+    if (o.name == name) {
+      return o;
+    }
+  }
+  throw std::logic_error("povbench " + command_ + " declares no --" + name);
+}
+
+std::string CliArgs::Get(const std::string& name) const {
+  if (const auto v = Value(name)) {
+    return *v;
+  }
+  const OptionSpec& o = Declared(name);
+  if (o.default_value.empty()) {
+    throw std::logic_error("--" + name + " of povbench " + command_ +
+                           " has no declared default");
+  }
+  return o.default_value;
 }
 
 std::vector<std::string> CliArgs::List(const std::string& name) const {
   std::vector<std::string> out;
-  std::stringstream in(ValueOr(name, ""));
+  std::stringstream in(Value(name).value_or(""));
   std::string item;
   while (std::getline(in, item, ',')) {
     if (!item.empty()) {
@@ -107,19 +127,37 @@ std::vector<std::string> CliArgs::List(const std::string& name) const {
   return out;
 }
 
-int CliArgs::IntOr(const std::string& name, int fallback) const {
-  const auto v = Value(name);
-  if (!v) {
-    return fallback;
-  }
+int CliArgs::ParseInt(const std::string& name, const std::string& v) const {
   char* end = nullptr;
   errno = 0;
-  const long x = std::strtol(v->c_str(), &end, 10);
-  if (v->empty() || *end != '\0' || errno != 0 || x < -1000000000 ||
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno != 0 || x < -1000000000 ||
       x > 1000000000) {
-    Fail("--" + name, "expected an integer, got \"" + *v + "\"");
+    Fail("--" + name, "expected an integer, got \"" + v + "\"");
   }
   return static_cast<int>(x);
+}
+
+int CliArgs::GetInt(const std::string& name) const {
+  return ParseInt(name, Get(name));
+}
+
+double CliArgs::GetNumber(const std::string& name) const {
+  const std::string v = Get(name);
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(x)) {
+    Fail("--" + name, "\"" + v + "\" is not a number");
+  }
+  return x;
+}
+
+std::optional<int> CliArgs::Int(const std::string& name) const {
+  const auto v = Value(name);
+  if (!v) {
+    return std::nullopt;
+  }
+  return ParseInt(name, *v);
 }
 
 std::vector<double> CliArgs::Numbers(const std::string& name,

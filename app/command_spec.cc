@@ -54,9 +54,10 @@ std::string OptionLine(const OptionSpec& o) {
     left += " " + (o.value_name.empty() ? std::string("VALUE") : o.value_name);
   }
   std::string help = o.help;
-  if (!o.default_text.empty()) {
-    help += (help.empty() ? "" : " ") + std::string("(default: ") +
-            o.default_text + ")";
+  const std::string& shown =
+      o.default_text.empty() ? o.default_value : o.default_text;
+  if (!shown.empty()) {
+    help += (help.empty() ? "" : " ") + std::string("(default: ") + shown + ")";
   }
   if (o.repeatable) {
     help += " (repeatable)";

@@ -88,6 +88,19 @@ int RunHelp(const std::vector<std::string>& args) {
 
 }  // namespace
 
+std::vector<std::string> CommandNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, command] : Commands()) {
+    names.push_back(name);
+  }
+  return names;
+}
+
+const CommandSpec* FindCommandSpec(const std::string& name) {
+  const auto it = Commands().find(name);
+  return it == Commands().end() ? nullptr : &it->second.spec();
+}
+
 int RunCommand(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "help") {
     return RunHelp(args);

@@ -10,6 +10,12 @@ namespace povbench {
 // Dispatches `povbench COMMAND ...`; with no command, the main job.
 int RunCommand(const std::vector<std::string>& args);
 
+// Every command's name, in the order `povbench help` lists them, and a
+// command's declaration (nullptr for an unknown name): the one table of
+// app/commands.cc.
+std::vector<std::string> CommandNames();
+const CommandSpec* FindCommandSpec(const std::string& name);
+
 // One function per command (one file each: app/COMMAND_command.cc); each
 // takes the arguments after the command's name, and each command declares
 // its usage and options once (its COMMANDCommandSpec), from which both its
@@ -45,12 +51,16 @@ int RunTableCommand(const std::vector<std::string>& argv);
 // md|csv|json]`: start/goal pairs needed to detect each two planners'
 // difference in success rate (report/power.h).
 int RunPowerCommand(const std::vector<std::string>& argv);
+// `povbench export --barn R.json [--planner P] [--out results.txt]`: a
+// report's BARN trials as the lines BARN's report_test.py reads.
+int RunExportCommand(const std::vector<std::string>& argv);
 // `povbench import WORLD.world [--barn] [--path path_N.npy] --out
 // SCENARIO.json`: a scenario from a Gazebo world's static cylinders and
 // boxes, with the BARN protocol's pair and limits under --barn and BARN's
 // reference length (for the BARN score) from --path.
-int RunExportCommand(const std::vector<std::string>& argv);
 int RunImportCommand(const std::vector<std::string>& argv);
+// `povbench import-barn CHECKOUT --out DIR`: every world of a BARN
+// checkout, and the suites that run them.
 int RunImportBarnCommand(const std::vector<std::string>& argv);
 // `povbench render map|tick|video|scenario ...`: top-down maps with
 // trajectories, the planning image of a tick, episode videos; episodes are

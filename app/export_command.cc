@@ -41,9 +41,7 @@ int RunExportCommand(const std::vector<std::string>& argv) {
   const CliArgs args(ExportCommandSpec(), argv);
   const auto file = args.Value("barn");
   if (!file || !args.positional().empty()) {
-    args.FailUsage(
-        "usage: povbench export --barn REPORT.json [--planner P] "
-        "[--out results.txt]");
+    args.FailUsage();
   }
   const Report report = ReadReport(*file);
   std::vector<std::string> planners;

@@ -37,8 +37,7 @@ int RunGateCommand(const std::vector<std::string>& argv) {
   const CliArgs args(GateCommandSpec(), argv);
   const auto baseline = args.Value("baseline");
   if (!baseline || args.positional().size() != 1) {
-    args.FailUsage(
-        "usage: povbench gate --baseline B.json R.json [--rules G.json]");
+    args.FailUsage();
   }
   const GateRules rules =
       args.Has("rules") ? ReadGateRules(*args.Value("rules")) : GateRules{};

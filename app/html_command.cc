@@ -38,7 +38,7 @@ int RunHtmlCommand(const std::vector<std::string>& argv) {
   const CliArgs args(HtmlCommandSpec(), argv);
   const auto out = args.Value("out");
   if (!out || args.positional().empty()) {
-    args.FailUsage("usage: povbench html R.json... --out results.html");
+    args.FailUsage();
   }
   std::vector<Report> reports;
   std::vector<std::string> labels;

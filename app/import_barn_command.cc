@@ -7,12 +7,12 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "app/scenario_format.h"
 #include "common/input_error.h"
 #include "report/report.h"
 #include "world/import/gazebo_import.h"
 #include "world/import/npy.h"
 #include "world/scenario/scenario.h"
+#include "world/scenario/scenario_format.h"
 
 namespace povbench {
 
@@ -112,7 +112,7 @@ const CommandSpec& ImportBarnCommandSpec() {
 int RunImportBarnCommand(const std::vector<std::string>& argv) {
   const CliArgs args(ImportBarnCommandSpec(), argv);
   if (args.positional().size() != 1 || !args.Has("out")) {
-    args.FailUsage("usage: povbench import-barn BARN_CHECKOUT --out DIR");
+    args.FailUsage();
   }
   const fs::path checkout = args.positional()[0];
   const fs::path out = *args.Value("out");

@@ -4,11 +4,12 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
-#include "app/scenario_format.h"
+#include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "report/report.h"
 #include "world/import/gazebo_import.h"
 #include "world/scenario/scenario.h"
+#include "world/scenario/scenario_format.h"
 #include "world/sim/pairs.h"
 #include "world/sim/shortest_path.h"
 
@@ -16,9 +17,8 @@ namespace povbench {
 
 namespace {
 
-std::string ObstacleClass(const CliArgs& args, const std::string& option,
-                          const std::string& fallback) {
-  const std::string name = args.ValueOr(option, fallback);
+std::string ObstacleClass(const CliArgs& args, const std::string& option) {
+  const std::string name = args.Get(option);
   const auto id = FindClassId(name);
   if (!id || *id == kSkyClass) {
     args.Fail("--" + option, "unknown obstacle class \"" + name +
@@ -65,15 +65,15 @@ const CommandSpec& ImportCommandSpec() {
            .help = "the scenario's name"},
           {.name = "cylinder-class",
            .value_name = "CLASS",
-           .default_text = "pole",
+           .default_value = GazeboImportOptions{}.cylinder_class,
            .help = "the semantic class of cylinders"},
           {.name = "box-class",
            .value_name = "CLASS",
-           .default_text = "wall",
+           .default_value = GazeboImportOptions{}.box_class,
            .help = "the semantic class of boxes"},
           {.name = "margin",
            .value_name = "M",
-           .default_text = "1.0",
+           .default_value = Fixed(GazeboImportOptions{}.margin, 1),
            .help = "free space kept between the arena's walls and every "
                    "obstacle, start and goal, in metres"},
       }};
@@ -83,9 +83,7 @@ const CommandSpec& ImportCommandSpec() {
 int RunImportCommand(const std::vector<std::string>& argv) {
   const CliArgs args(ImportCommandSpec(), argv);
   if (args.positional().size() != 1) {
-    args.FailUsage(
-        "usage: povbench import WORLD.world [--barn] [--path path_N.npy] "
-        "--out SCENARIO.json");
+    args.FailUsage();
   }
   const auto out = args.Value("out");
   if (!out) {
@@ -96,10 +94,9 @@ int RunImportCommand(const std::vector<std::string>& argv) {
   }
   const std::string world = args.positional()[0];
   GazeboImportOptions options;
-  options.name = args.ValueOr("name", "");
-  options.cylinder_class =
-      ObstacleClass(args, "cylinder-class", options.cylinder_class);
-  options.box_class = ObstacleClass(args, "box-class", options.box_class);
+  options.name = args.Value("name").value_or("");
+  options.cylinder_class = ObstacleClass(args, "cylinder-class");
+  options.box_class = ObstacleClass(args, "box-class");
   if (args.Has("margin")) {
     options.margin = args.Numbers("margin", 1)[0];
     if (!(options.margin > 0.0)) {

@@ -35,7 +35,7 @@ int RunMergeCommand(const std::vector<std::string>& argv) {
   const CliArgs args(MergeCommandSpec(), argv);
   const auto out = args.Value("out");
   if (!out || args.positional().empty()) {
-    args.FailUsage("usage: povbench merge --out R.json A.json B.json...");
+    args.FailUsage();
   }
   CheckOutputPath(*out, args.positional());
   const std::vector<std::string>& files = args.positional();

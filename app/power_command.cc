@@ -12,13 +12,10 @@ namespace povbench {
 namespace {
 
 // The number of `--name` when given, else `fallback`; it must lie in
-// (lo, hi) or, with `hi_closed`, (lo, hi].
-double Setting(const CliArgs& args, const std::string& name, double fallback,
-               double lo, double hi, bool hi_closed = false) {
-  if (!args.Has(name)) {
-    return fallback;
-  }
-  const double x = args.Numbers(name, 1)[0];
+// (lo, hi) or, with `hi_closed`, (lo, hi]; absent, the declared default.
+double Setting(const CliArgs& args, const std::string& name, double lo,
+               double hi, bool hi_closed = false) {
+  const double x = args.GetNumber(name);
   if (!(x > lo && (x < hi || (hi_closed && x == hi)))) {
     args.Fail("--" + name, "must be in (" + Fixed(lo, 0) + ", " + Fixed(hi, 0) +
                                (hi_closed ? "]" : ")") + " (got " +
@@ -29,8 +26,8 @@ double Setting(const CliArgs& args, const std::string& name, double fallback,
 
 PowerOptions ParseOptions(const CliArgs& args) {
   PowerOptions options;
-  options.alpha = Setting(args, "alpha", 0.05, 0.0, 1.0);
-  options.power = Setting(args, "power", 0.80, 0.0, 1.0);
+  options.alpha = Setting(args, "alpha", 0.0, 1.0);
+  options.power = Setting(args, "power", 0.0, 1.0);
   if (options.power <= options.alpha / 2.0) {
     // Then z_{1-alpha/2} + z_power <= 0: no pair count means anything.
     std::ostringstream half;
@@ -39,13 +36,13 @@ PowerOptions ParseOptions(const CliArgs& args) {
                              " (got " + *args.Value("power") + ")");
   }
   if (args.Has("effect")) {
-    options.effect = Setting(args, "effect", 0.0, 0.0, 1.0, true);
+    options.effect = Setting(args, "effect", 0.0, 1.0, true);
   }
   return options;
 }
 
 PowerFormat ParsePowerFormat(const CliArgs& args) {
-  const std::string text = args.ValueOr("format", "md");
+  const std::string text = args.Get("format");
   if (text == "md" || text == "markdown") {
     return PowerFormat::kMarkdown;
   }
@@ -80,15 +77,15 @@ const CommandSpec& PowerCommandSpec() {
            .help = "the success-rate difference to detect, in (0, 1]"},
           {.name = "alpha",
            .value_name = "A",
-           .default_text = "0.05",
+           .default_value = Fixed(PowerOptions{}.alpha, 2),
            .help = "two-sided significance level"},
           {.name = "power",
            .value_name = "P",
-           .default_text = "0.80",
+           .default_value = Fixed(PowerOptions{}.power, 2),
            .help = "the power wanted"},
           {.name = "format",
            .value_name = "md|csv|json",
-           .default_text = "md",
+           .default_value = "md",
            .help = "output format"},
       }};
   return spec;
@@ -97,9 +94,7 @@ const CommandSpec& PowerCommandSpec() {
 int RunPowerCommand(const std::vector<std::string>& argv) {
   const CliArgs args(PowerCommandSpec(), argv);
   if (args.positional().size() != 1) {
-    args.FailUsage(
-        "usage: povbench power R.json [--effect D] [--alpha A] "
-        "[--power P] [--format md|csv|json]");
+    args.FailUsage();
   }
   const PowerOptions options = ParseOptions(args);
   const PowerFormat format = ParsePowerFormat(args);

@@ -5,7 +5,7 @@
 
 #include "common/input_error.h"
 #include "common/json_node.h"
-#include "python/bridge_abi.h"
+#include "planners/registry/python_bridge_abi.h"
 #include <dlfcn.h>
 
 namespace povbench {

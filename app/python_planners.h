@@ -8,7 +8,7 @@
 namespace povbench {
 
 // Registers Python planner classes ("module:Class") through the Python
-// bridge (python/bridge_abi.h), loaded from beside the povbench binary (or
+// bridge (planners/registry/python_bridge_abi.h), loaded from beside the povbench binary (or
 // $POVBENCH_PYTHON_BRIDGE) on first use only. Throws InputError naming the
 // spec: no bridge built, a module that does not import, a class that is no
 // povbench.Planner, a type already registered.

@@ -24,10 +24,10 @@ namespace povbench {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: povbench render map|tick|video R.json --episode "
-    "SCENARIO:PAIR[:PLANNER] --out FILE, or render scenario S.json --out "
-    "FILE.png";
+// The map's scale unless --scale says otherwise: a video's frame holds the
+// map beside the planners' images, so its map is drawn smaller.
+constexpr int kMapPixelsPerMetre = 20;
+constexpr int kVideoPixelsPerMetre = 16;
 
 struct EpisodeRef {
   std::string scenario;
@@ -66,7 +66,7 @@ EpisodeRef ParseEpisode(const CliArgs& args, bool need_planner) {
   if (parts.size() == 3) {
     ref.planner = parts[2];
   }
-  ref.repeat = args.IntOr("repeat", 0);
+  ref.repeat = args.GetInt("repeat");
   return ref;
 }
 
@@ -298,7 +298,7 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
   Eigen::Vector2d goal(0, 0);
   if (args.Has("pair")) {
     Scenario some = scenario;
-    const int k = args.IntOr("pair", 0);
+    const int k = *args.Int("pair");
     some.episodes.pairs = std::max(some.episodes.pairs, k + 1);
     const auto pairs = MakePairs(
         some, ShortestPathPlanner(some, some.robot.InscribedRadius()));
@@ -309,11 +309,10 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
     goal = pairs[k].goal;
   }
   MapStyle style;
-  style.pixels_per_metre = args.IntOr("scale", 20);
+  style.pixels_per_metre = args.Int("scale").value_or(kMapPixelsPerMetre);
   style.title =
-      scenario.name + (args.Has("pair")
-                           ? ", pair " + std::to_string(args.IntOr("pair", 0))
-                           : std::string());
+      scenario.name +
+      (args.Has("pair") ? ", pair " + *args.Value("pair") : std::string());
   Write(out, RenderMap(scenario, start, goal, {}, style));
   return 0;
 }
@@ -414,15 +413,16 @@ const CommandSpec& RenderCommandSpec() {
            .help = "the planners drawn (map, video)"},
           {.name = "tick",
            .value_name = "T",
-           .default_text = "0",
+           .default_value = "0",
            .help = "the control tick drawn (tick); past the end, the last"},
           {.name = "repeat",
            .value_name = "R",
-           .default_text = "0",
+           .default_value = "0",
            .help = "the trial of the pair (reports with repeats)"},
           {.name = "scale",
            .value_name = "PX",
-           .default_text = "20, 16 for video",
+           .default_text = std::to_string(kMapPixelsPerMetre) + ", " +
+                           std::to_string(kVideoPixelsPerMetre) + " for video",
            .help = "pixels per metre of the map"},
           {.name = "fps",
            .value_name = "N",
@@ -441,12 +441,12 @@ const CommandSpec& RenderCommandSpec() {
 int RunRenderCommand(const std::vector<std::string>& argv) {
   const CliArgs args(RenderCommandSpec(), argv);
   if (args.positional().size() != 2 || !args.Has("out")) {
-    args.FailUsage(kUsage);
+    args.FailUsage();
   }
   const std::string what = args.positional()[0];
   const std::string out = *args.Value("out");
   CheckOut(args, out, what == "video");
-  if (args.IntOr("tick", 0) < 0) {
+  if (args.GetInt("tick") < 0) {
     args.Fail("--tick", "must be >= 0");
   }
   if (what == "scenario") {
@@ -460,7 +460,8 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
   Renderer renderer(args, args.positional()[1]);
   const EpisodeRef ref = ParseEpisode(args, what == "tick");
   renderer.Select(ref);
-  const double scale = args.IntOr("scale", what == "video" ? 16 : 20);
+  const double scale = args.Int("scale").value_or(
+      what == "video" ? kVideoPixelsPerMetre : kMapPixelsPerMetre);
   if (what == "map") {
     std::vector<Replay> replays;
     for (const PlannerVariant* v : renderer.Planners(args)) {
@@ -471,7 +472,7 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
     return 0;
   }
   if (what == "tick") {
-    const int tick = args.IntOr("tick", 0);
+    const int tick = args.GetInt("tick");
     const Replay replay =
         renderer.Run(*renderer.Planners(args).front(), false, tick);
     Write(out, replay.tick_image);
@@ -489,7 +490,8 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
     replays.push_back(renderer.Run(*v, true, -1));
   }
   const double dt = 1.0 / renderer.prepared().scenario.robot.control_rate;
-  const int fps = args.IntOr("fps", static_cast<int>(std::lround(1.0 / dt)));
+  const int fps =
+      args.Int("fps").value_or(static_cast<int>(std::lround(1.0 / dt)));
   const size_t frames = WriteVideo(renderer, replays, scale, dt, fps, out);
   std::cout << "wrote " << out << " (" << frames << " frames)\n";
   return 0;

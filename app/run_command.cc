@@ -12,9 +12,9 @@
 #include "app/output_path.h"
 #include "app/plugins.h"
 #include "app/progress.h"
-#include "app/suite_changes.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
+#include "engine/suite_changes.h"
 #include "report/table.h"
 #include "world/sensors/sensor_specs.h"
 #include <pthread.h>
@@ -22,6 +22,9 @@
 namespace povbench {
 
 namespace {
+
+// Where a run writes its report unless --out says otherwise.
+constexpr const char* kDefaultOut = "reports/latest.json";
 
 // Exit status of a run cut short by Ctrl-C or a kill signal (128 + SIGINT).
 constexpr int kInterrupted = 130;
@@ -55,10 +58,11 @@ void ParseShard(const CliArgs& args, int* shard, int* shards) {
 // A seed option (`--seed`, `--perturbation-seed`): a number >= 0, or
 // nullopt when absent.
 std::optional<uint64_t> ReadSeed(const CliArgs& args, const std::string& name) {
-  if (!args.Has(name)) {
+  const std::optional<int> given = args.Int(name);
+  if (!given) {
     return std::nullopt;
   }
-  const int seed = args.IntOr(name, 0);
+  const int seed = *given;
   if (seed < 0) {
     args.Fail("--" + name, "must be >= 0");
   }
@@ -91,15 +95,19 @@ SuiteChanges ReadChanges(const CliArgs& args) {
     changes.planners = ReadPlannerNames(args);
   }
   changes.params = args.Values("param");
-  changes.pairs = args.IntOr("pairs", 0);
-  if (args.Has("pairs") && (changes.pairs < 1 || changes.pairs > kMaxPairs)) {
-    args.Fail("--pairs",
-              "must be within [1, " + std::to_string(kMaxPairs) + "]");
+  if (const std::optional<int> pairs = args.Int("pairs")) {
+    if (*pairs < 1 || *pairs > kMaxPairs) {
+      args.Fail("--pairs",
+                "must be within [1, " + std::to_string(kMaxPairs) + "]");
+    }
+    changes.pairs = *pairs;
   }
   changes.seed = ReadSeed(args, "seed");
-  changes.repeats = args.IntOr("repeats", 0);
-  if (args.Has("repeats") && (changes.repeats < 1 || changes.repeats > 1000)) {
-    args.Fail("--repeats", "must be within [1, 1000]");
+  if (const std::optional<int> repeats = args.Int("repeats")) {
+    if (*repeats < 1 || *repeats > 1000) {
+      args.Fail("--repeats", "must be within [1, 1000]");
+    }
+    changes.repeats = *repeats;
   }
   changes.perturbation_seed = ReadSeed(args, "perturbation-seed");
   if (args.Has("segmentation")) {
@@ -112,7 +120,7 @@ SuiteChanges ReadChanges(const CliArgs& args) {
 
 // --isolate none|plugins|all (engine/episode_worker.h).
 Isolation ReadIsolation(const CliArgs& args) {
-  const std::string value = args.ValueOr("isolate", "plugins");
+  const std::string value = args.Get("isolate");
   if (value == "none") {
     return Isolation::kNone;
   }
@@ -171,10 +179,12 @@ RunOptions ReadOptions(const CliArgs& args, const std::string& command,
                        const std::vector<std::string>& argv,
                        const std::string& default_out) {
   RunOptions options;
-  options.out = args.ValueOr("out", default_out);
-  options.jobs = args.IntOr("jobs", 0);
-  if (args.Has("jobs") && options.jobs < 1) {
-    args.Fail("--jobs", "must be >= 1");
+  options.out = args.Value("out").value_or(default_out);
+  if (const std::optional<int> jobs = args.Int("jobs")) {
+    if (*jobs < 1) {
+      args.Fail("--jobs", "must be >= 1");
+    }
+    options.jobs = *jobs;
   }
   ParseShard(args, &options.shard, &options.shards);
   options.isolate = ReadIsolation(args);
@@ -200,7 +210,7 @@ int Run(const std::vector<std::string>& argv, std::vector<std::string> files,
     files.push_back(f);
   }
   if (files.empty()) {
-    args.FailUsage("usage: povbench run SUITE_OR_SCENARIO.json... [OPTIONS]");
+    args.FailUsage();
   }
   const PlannerRegistry registry = RegistryWithPlugins(args, files);
   std::vector<Suite> suites;
@@ -277,7 +287,7 @@ const CommandSpec& RunCommandSpec() {
       .options = {
           {.name = "out",
            .value_name = "R.json",
-           .default_text = "reports/latest.json",
+           .default_value = kDefaultOut,
            .help = "the report to write"},
           {.name = "jobs",
            .value_name = "N",
@@ -325,7 +335,7 @@ const CommandSpec& RunCommandSpec() {
           PythonOption(),
           {.name = "isolate",
            .value_name = "none|plugins|all",
-           .default_text = "plugins",
+           .default_value = "plugins",
            .help = "which planners' episodes run in a forked worker process, "
                    "so that a crash, exit() or hang ends only that episode "
                    "(docs/reliability.md); Python planners always run in "
@@ -341,12 +351,12 @@ const CommandSpec& RunCommandSpec() {
 }
 
 int RunRunCommand(const std::vector<std::string>& argv) {
-  return Run(argv, {}, "reports/latest.json");
+  return Run(argv, {}, kDefaultOut);
 }
 
 int RunMainJob(const std::vector<std::string>& argv) {
   return Run(argv, {DefaultDataPath("scenarios/suites/paper.json")},
-             "reports/latest.json");
+             kDefaultOut);
 }
 
 }  // namespace povbench

@@ -50,15 +50,15 @@ const CommandSpec& TableCommandSpec() {
       .options = {
           {.name = "format",
            .value_name = "md|csv|latex",
-           .default_text = "md",
+           .default_value = "md",
            .help = "Markdown, CSV or LaTeX"},
           {.name = "layout",
            .value_name = "long|wide",
-           .default_text = "long",
+           .default_value = "long",
            .help = "a row per (scenario, planner), or a column per planner"},
           {.name = "compute",
            .value_name = "wall|cpu|both",
-           .default_text = "wall",
+           .default_value = "wall",
            .help = "the compute column's clock: wall time per action, the "
                    "planner call's thread CPU time (what the gate compares), "
                    "or both"},
@@ -73,14 +73,11 @@ const CommandSpec& TableCommandSpec() {
 int RunTableCommand(const std::vector<std::string>& argv) {
   const CliArgs args(TableCommandSpec(), argv);
   if (args.positional().empty()) {
-    args.FailUsage(
-        "usage: povbench table R.json... [--format md|csv|latex] "
-        "[--layout long|wide]");
+    args.FailUsage();
   }
-  const TableFormat format = ParseTableFormat(args.ValueOr("format", "md"));
-  const TableLayout layout = ParseTableLayout(args.ValueOr("layout", "long"));
-  const ComputeColumns compute =
-      ParseComputeColumns(args.ValueOr("compute", "wall"));
+  const TableFormat format = ParseTableFormat(args.Get("format"));
+  const TableLayout layout = ParseTableLayout(args.Get("layout"));
+  const ComputeColumns compute = ParseComputeColumns(args.Get("compute"));
   std::vector<Report> reports;
   std::vector<std::string> labels;
   const std::vector<std::string> given = args.List("labels");

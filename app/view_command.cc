@@ -37,7 +37,7 @@ Eigen::Vector3d ViewPose(const CliArgs& args, const Scenario& scenario) {
   if (args.Has("pose")) {
     pose = args.Numbers("pose", 3);
   } else {
-    const int k = args.IntOr("pair", 0);
+    const int k = args.Int("pair").value_or(0);
     Scenario some = scenario;
     if (some.pairs.empty()) {
       some.episodes.pairs = std::max(some.episodes.pairs, k + 1);
@@ -147,9 +147,7 @@ const CommandSpec& ViewCommandSpec() {
 int RunViewCommand(const std::vector<std::string>& argv) {
   const CliArgs args(ViewCommandSpec(), argv);
   if (args.positional().size() != 1 || args.Has("pose") == args.Has("pair")) {
-    args.FailUsage(
-        "usage: povbench view SCENARIO.json (--pose x,y,yaw | --pair K) "
-        "--out DIR");
+    args.FailUsage();
   }
   const auto out = args.Value("out");
   if (!out) {

@@ -14,7 +14,8 @@ add_library(povbench_engine
   provenance.cc
   runner.cc
   scenario_geometry.cc
-  suite.cc)
+  suite.cc
+  suite_changes.cc)
 target_include_directories(povbench_engine PUBLIC ${PROJECT_SOURCE_DIR}
   ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(povbench_engine PUBLIC povbench_world povbench_planners

@@ -9,12 +9,12 @@
 #include <optional>
 #include <thread>
 
-#include "app/suite_changes.h"
 #include "common/input_error.h"
 #include "common/json_node.h"
 #include "engine/episode.h"
 #include "engine/prepared_scenario.h"
 #include "engine/runner.h"
+#include "engine/suite_changes.h"
 #include "python/loaded_suite.h"
 #include "python/python_planner.h"
 #include "report/report.h"
@@ -85,6 +85,7 @@ py::object FromJson(const nlohmann::json& value) {
 // The run's changes, named as the keyword arguments of povbench.run.
 SuiteChanges ReadChanges(const py::dict& o) {
   SuiteChanges changes;
+  changes.source = {"povbench.run", "planners", "params"};
   if (o.contains("planners") && !o["planners"].is_none()) {
     changes.planners = o["planners"].cast<std::vector<std::string>>();
   }

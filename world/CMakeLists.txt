@@ -21,6 +21,7 @@ add_library(povbench_world
   import/sdf_reader.cc
   scenario/poisson_disk.cc
   scenario/scenario.cc
+  scenario/scenario_format.cc
   scenario/scenario_readers.cc
   scenario/semantic_classes.cc
   sensors/camera_renderer.cc

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "app/commands.h"
 #include "test/test_support.h"
 
 namespace povbench {
@@ -11,9 +12,16 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const std::vector<std::string> kCommands = {
-    "gate",  "html",   "import", "merge", "planners",
-    "power", "render", "run",    "table", "view"};
+// Every command of the one table (app/commands.cc).
+const std::vector<std::string> kCommands = CommandNames();
+
+TEST(Help, TheTableHasEveryCommand) {
+  // The twelve commands of docs/ and the README; a new one adds a line.
+  EXPECT_EQ(kCommands,
+            (std::vector<std::string>{
+                "export", "gate", "html", "import", "import-barn", "merge",
+                "planners", "power", "render", "run", "table", "view"}));
+}
 
 TEST(Help, EveryCommandHasHelpByAllThreeSpellings) {
   for (const std::string& command : kCommands) {
@@ -78,6 +86,37 @@ TEST(Help, RunListsEveryOptionItAccepts) {
   EXPECT_EQ(count,
             16);  // run declares 16 options, --python and --isolate among them.
   EXPECT_THAT(help.out, HasSubstr("(default: reports/latest.json)"));
+}
+
+// A wrong form quotes the command's own usage lines (its declaration is
+// the only place they are written), and points at the help.
+TEST(Help, UsageErrorsQuoteTheDeclaredUsage) {
+  for (const std::string& command : kCommands) {
+    if (command == "planners") {
+      continue;  // Takes no arguments: nothing is a wrong form.
+    }
+    const auto r = testing::RunPovbench(command);
+    ASSERT_EQ(r.status, 2) << command << ": " << r.err;
+    const CommandSpec* spec = FindCommandSpec(command);
+    ASSERT_NE(spec, nullptr);
+    EXPECT_THAT(Flat(r.err),
+                HasSubstr(Flat("usage: povbench " + spec->usage.front())))
+        << command;
+    EXPECT_THAT(r.err, HasSubstr("see `povbench help " + command + "`"));
+  }
+}
+
+// Each declared default is shown in the help as the value parsing takes.
+TEST(Help, DeclaredDefaultsAreWhatHelpShows) {
+  for (const std::string& command : kCommands) {
+    const std::string help = Flat(testing::RunPovbench("help " + command).out);
+    for (const OptionSpec& o : FindCommandSpec(command)->options) {
+      if (!o.default_value.empty() && o.default_text.empty()) {
+        EXPECT_THAT(help, HasSubstr("(default: " + o.default_value + ")"))
+            << command << " --" << o.name;
+      }
+    }
+  }
 }
 
 TEST(Help, UsageErrorsPointAtTheHelp) {

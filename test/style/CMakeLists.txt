@@ -10,3 +10,9 @@ add_test(NAME SourcesFormatted
           ${POVBENCH_CLANG_FORMAT})
 set_tests_properties(SourcesFormatted PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 120)
+
+# docs/architecture.md's dependency rule (its table "What may include
+# what"), against every #include of the tracked sources.
+add_test(NAME LayersFollowTheArchitecture
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+          ${PROJECT_SOURCE_DIR})

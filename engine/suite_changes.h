@@ -8,10 +8,19 @@
 
 namespace povbench {
 
-// The command line's changes to a suite, applied before it runs (so the
-// report's echo shows them): planner filter, pairs, repeats, seeds,
-// segmentation.
+// Changes to a suite asked for where it is run (`povbench run`'s options,
+// `povbench.run`'s keyword arguments), applied before it runs (so the
+// report's echo shows them): planner filter, parameters, pairs, repeats,
+// seeds, segmentation.
 struct SuiteChanges {
+  // Where the changes came from, for error messages: the caller and how it
+  // names the planner filter and the parameters.
+  struct Source {
+    std::string caller = "povbench run";
+    std::string planners = "--planners";
+    std::string param = "--param";
+  };
+  Source source;
   std::vector<std::string> planners;  // Variant names to keep; empty: all.
   // --param PLANNER.KEY=VALUE, in order: PLANNER is a variant name or a
   // planner type (then every variant of it).
@@ -23,7 +32,7 @@ struct SuiteChanges {
   std::optional<SegmentationSpec> segmentation;
   bool record_trajectories = false;
 };
-// Throws InputError naming the option (an unknown variant, say).
+// Throws InputError naming the source's option (an unknown variant, say).
 void ApplyChanges(const SuiteChanges& changes, Suite* suite);
 
 }  // namespace povbench

@@ -1,4 +1,4 @@
-#include "app/suite_changes.h"
+#include "engine/suite_changes.h"
 
 #include <algorithm>
 
@@ -10,12 +10,13 @@ namespace {
 
 // "PLANNER.KEY=VALUE" into its three parts; VALUE as JSON when it reads
 // as JSON (0.8, true), else as a string (a choice: "variant=pog").
-void SetParam(const std::string& text, Suite* suite) {
+void SetParam(const std::string& text, const SuiteChanges::Source& source,
+              Suite* suite) {
   const size_t dot = text.find('.');
   const size_t eq = text.find('=');
   if (dot == std::string::npos || eq == std::string::npos || dot == 0 ||
       eq < dot + 2) {
-    throw InputError("povbench run", "--param",
+    throw InputError(source.caller, source.param,
                      "expected PLANNER.KEY=VALUE, got \"" + text + "\"");
   }
   const std::string planner = text.substr(0, dot);
@@ -34,11 +35,11 @@ void SetParam(const std::string& text, Suite* suite) {
     }
     found = true;
     v.params[key] = value;
-    v.values = ResolveParams(v.info->params, v.params, "povbench run",
-                             "--param " + v.name);
+    v.values = ResolveParams(v.info->params, v.params, source.caller,
+                             source.param + " " + v.name);
   }
   if (!found) {
-    throw InputError("povbench run", "--param " + text,
+    throw InputError(source.caller, source.param + " " + text,
                      "no planner variant or type \"" + planner +
                          "\" in the suite (it has " + known + ")");
   }
@@ -58,7 +59,7 @@ void ApplyChanges(const SuiteChanges& changes, Suite* suite) {
         for (const PlannerVariant& v : suite->planners) {
           known += (known.empty() ? "" : ", ") + v.name;
         }
-        throw InputError("povbench run", "--planners",
+        throw InputError(changes.source.caller, changes.source.planners,
                          "no planner variant named \"" + name +
                              "\" (the suite has " + known + ")");
       }
@@ -67,7 +68,7 @@ void ApplyChanges(const SuiteChanges& changes, Suite* suite) {
     suite->planners = std::move(kept);
   }
   for (const std::string& param : changes.params) {
-    SetParam(param, suite);
+    SetParam(param, changes.source, suite);
   }
   if (changes.pairs > 0) {
     suite->overrides["episodes"]["pairs"] = changes.pairs;

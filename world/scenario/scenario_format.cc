@@ -1,4 +1,4 @@
-#include "app/scenario_format.h"
+#include "world/scenario/scenario_format.h"
 
 #include <iterator>
 
