@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -9,6 +10,7 @@
 #include "app/commands.h"
 #include "app/scenario_format.h"
 #include "common/input_error.h"
+#include "planners/registry/registry.h"
 #include "report/report.h"
 #include "world/import/gazebo_import.h"
 #include "world/import/npy.h"
@@ -30,20 +32,23 @@ fs::path BarnPathFile(const fs::path& checkout, int n) {
          ("path_" + std::to_string(n) + ".npy");
 }
 
-// Every planner of povbench, BARN's own baseline first.
+// Every built-in planner a bare scenario runs (the registry's default
+// variants), BARN's own baseline, the nav-stack, first: a new planner or
+// variant joins BARN's suites as it joins the registry.
 nlohmann::ordered_json AllPlanners() {
-  nlohmann::ordered_json planners = nlohmann::ordered_json::array();
-  for (const auto& [name, type] :
-       std::vector<std::pair<std::string, std::string>>{
-           {"nav-stack", "navstack"},
-           {"dwa-full", "dwa"},
-           {"i-dwa", "idwa"},
-           {"i-dwa+", "idwa"},
-           {"povnav", "povnav"},
-           {"povnav+", "povnav"}}) {
-    planners.push_back({{"name", name}, {"type", type}});
+  const PlannerRegistry registry = PlannerRegistry::WithBuiltins();
+  std::vector<nlohmann::ordered_json> entries;
+  for (const PlannerInfo& info : registry.planners()) {
+    for (const VariantSpec& v : info.DefaultVariants()) {
+      if (v.in_bare_runs) {
+        entries.push_back({{"name", v.name}, {"type", info.type}});
+      }
+    }
   }
-  return planners;
+  std::stable_partition(
+      entries.begin(), entries.end(),
+      [](const nlohmann::ordered_json& p) { return p["type"] == "navstack"; });
+  return entries;
 }
 
 std::string BarnSuite(const std::string& name, const std::string& description,

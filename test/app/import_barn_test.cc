@@ -71,12 +71,14 @@ TEST(ImportBarn, ImportsEveryWorldAndWritesBarnsSuites) {
   EXPECT_EQ(test["repeats"], 10);
   const nlohmann::json all = ReadJson(out / "barn-all.json");
   EXPECT_EQ(all["scenarios"], nlohmann::json({"world_0.json", "world_1.json"}));
+  // Every built-in planner a bare scenario runs, BARN's own baseline first.
   std::vector<std::string> planners;
   for (const auto& p : all["planners"]) {
     planners.push_back(p["name"]);
   }
-  EXPECT_THAT(planners, ::testing::ElementsAre("nav-stack", "dwa-full", "i-dwa",
-                                               "i-dwa+", "povnav", "povnav+"));
+  EXPECT_THAT(planners, ::testing::ElementsAre("nav-stack", "povnav", "povnav+",
+                                               "i-dwa", "i-dwa+", "dwa-full"));
+  EXPECT_EQ(test["planners"], all["planners"]);
 }
 
 TEST(ImportBarn, AFolderThatIsNoCheckoutIsOneLineAndStatus2) {
