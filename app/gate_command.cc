@@ -1,10 +1,30 @@
 #include <iostream>
+#include <string>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "report/gate.h"
 
 namespace povbench {
+
+namespace {
+
+// The rules file's keys with their defaults, from the table the reader
+// uses: success_drop 0.1, ..., compute_clock "cpu" ("cpu" or "wall"), ...
+std::string RuleKeysText() {
+  const GateRules defaults;
+  std::string text;
+  for (const GateRuleKey& k : GateRuleKeys()) {
+    text += (text.empty() ? "" : ", ") + std::string(k.key) + " " +
+            k.value(defaults).dump();
+    if (!k.takes.empty()) {
+      text += " (" + std::string(k.takes) + ")";
+    }
+  }
+  return text;
+}
+
+}  // namespace
 
 const CommandSpec& GateCommandSpec() {
   static const CommandSpec spec{
@@ -17,10 +37,9 @@ const CommandSpec& GateCommandSpec() {
           "Every check prints as a table, failures first. R must hold every "
           "(scenario, planner) row of B with at least B's pairs and trials "
           "a pair; a missing row or fewer pairs fails the gate. Rules "
-          "(JSON, every key optional): success_drop 0.10, mcnemar_alpha "
-          "0.05, spl_drop 0.05, collisions_increase 0, compute_p95_ratio "
-          "1.5, compute_floor_ms 0.25, compute_clock \"cpu\" or \"wall\"; "
-          "a negative value switches a rule off (README.md, CI gate).",
+          "(JSON, every key optional): " +
+          RuleKeysText() +
+          "; a negative value switches a rule off (README.md, CI gate).",
       .options = {
           {.name = "baseline",
            .value_name = "B.json",

@@ -123,6 +123,11 @@ std::vector<JsonNode> JsonNode::Elements() const {
 
 void JsonNode::ExpectOnlyKeys(
     std::initializer_list<std::string_view> allowed) const {
+  ExpectOnlyKeys(
+      std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+void JsonNode::ExpectOnlyKeys(std::span<const std::string_view> allowed) const {
   ExpectObject();
   for (auto it = value_->begin(); it != value_->end(); ++it) {
     bool known = false;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,7 @@ class JsonNode {
 
   // Fails when the object holds a key outside `allowed`.
   void ExpectOnlyKeys(std::initializer_list<std::string_view> allowed) const;
+  void ExpectOnlyKeys(std::span<const std::string_view> allowed) const;
   void ExpectObject() const;
 
   double Number() const;

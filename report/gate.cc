@@ -16,43 +16,84 @@
 
 namespace povbench {
 
+namespace {
+
+void Read(const JsonNode& node, double* x) {
+  *x = node.Number();
+}
+void Read(const JsonNode& node, int* x) {
+  *x = node.Int();
+}
+void Read(const JsonNode& node, bool* x) {
+  *x = node.Bool();
+}
+
+// A key that is one member of GateRules, read as its type.
+template <auto kMember>
+constexpr GateRuleKey MemberKey(std::string_view key,
+                                std::string_view takes = "") {
+  return {
+      key, [](const GateRules& r) { return nlohmann::json(r.*kMember); },
+      [](const JsonNode& node, GateRules* r) { Read(node, &(r->*kMember)); },
+      takes};
+}
+
+void ReadClock(const JsonNode& node, GateRules* r) {
+  r->compute_clock = node.String();
+  if (r->compute_clock != "cpu" && r->compute_clock != "wall") {
+    node.Fail("expected \"cpu\" or \"wall\"");
+  }
+}
+
+void ReadMetricLimits(const JsonNode& metrics, GateRules* r) {
+  metrics.ExpectObject();
+  for (const auto& [key, value] : metrics.raw().items()) {
+    const MetricDef* m = FindMetric(key);
+    if (m == nullptr || m->summary_key != key || m->better == Better::kNone) {
+      metrics.At(key).Fail("not a summary metric with a better direction");
+    }
+    r->metric_limits[key] = metrics.At(key).Number();
+  }
+}
+
+// In the order of docs/formats.md and the schema.
+const GateRuleKey kRuleKeys[] = {
+    MemberKey<&GateRules::success_drop>("success_drop"),
+    MemberKey<&GateRules::mcnemar_alpha>("mcnemar_alpha"),
+    MemberKey<&GateRules::spl_drop>("spl_drop"),
+    MemberKey<&GateRules::collisions_increase>("collisions_increase"),
+    MemberKey<&GateRules::compute_p95_ratio>("compute_p95_ratio"),
+    MemberKey<&GateRules::compute_floor_ms>("compute_floor_ms"),
+    {"compute_clock",
+     [](const GateRules& r) { return nlohmann::json(r.compute_clock); },
+     ReadClock, "\"cpu\" or \"wall\""},
+    MemberKey<&GateRules::compute_machine_scale>("compute_machine_scale"),
+    {"metrics",
+     [](const GateRules& r) { return nlohmann::json(r.metric_limits); },
+     ReadMetricLimits, "a limit per summary metric: {\"near_miss_s\": 0.5}"},
+};
+
+}  // namespace
+
+std::span<const GateRuleKey> GateRuleKeys() {
+  return kRuleKeys;
+}
+
 GateRules ReadGateRules(const std::string& file) {
   const nlohmann::json doc = ParseJsonFile(file);
   const JsonNode root(doc, file, "");
-  root.ExpectOnlyKeys({"success_drop", "mcnemar_alpha", "spl_drop",
-                       "collisions_increase", "compute_p95_ratio",
-                       "compute_floor_ms", "compute_clock",
-                       "compute_machine_scale", "metrics"});
-  GateRules r;
-  r.success_drop = root.NumberOr("success_drop", r.success_drop);
-  r.mcnemar_alpha = root.NumberOr("mcnemar_alpha", r.mcnemar_alpha);
-  r.spl_drop = root.NumberOr("spl_drop", r.spl_drop);
-  r.collisions_increase =
-      root.IntOr("collisions_increase", r.collisions_increase);
-  r.compute_p95_ratio = root.NumberOr("compute_p95_ratio", r.compute_p95_ratio);
-  r.compute_floor_ms = root.NumberOr("compute_floor_ms", r.compute_floor_ms);
-  if (root.Has("compute_machine_scale")) {
-    r.compute_machine_scale = root.At("compute_machine_scale").Bool();
+  std::vector<std::string_view> keys;
+  for (const GateRuleKey& k : kRuleKeys) {
+    keys.push_back(k.key);
   }
-  if (root.Has("compute_clock")) {
-    const JsonNode clock = root.At("compute_clock");
-    r.compute_clock = clock.String();
-    if (r.compute_clock != "cpu" && r.compute_clock != "wall") {
-      clock.Fail("expected \"cpu\" or \"wall\"");
+  root.ExpectOnlyKeys(keys);
+  GateRules rules;
+  for (const GateRuleKey& k : kRuleKeys) {
+    if (root.Has(k.key)) {
+      k.read(root.At(k.key), &rules);
     }
   }
-  if (root.Has("metrics")) {
-    const JsonNode metrics = root.At("metrics");
-    metrics.ExpectObject();
-    for (const auto& [key, value] : metrics.raw().items()) {
-      const MetricDef* m = FindMetric(key);
-      if (m == nullptr || m->summary_key != key || m->better == Better::kNone) {
-        metrics.At(key).Fail("not a summary metric with a better direction");
-      }
-      r.metric_limits[key] = metrics.At(key).Number();
-    }
-  }
-  return r;
+  return rules;
 }
 
 namespace {

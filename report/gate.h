@@ -1,8 +1,12 @@
 #pragma once
 
 #include <map>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "report/report.h"
 
@@ -31,6 +35,21 @@ struct GateRules {
   // calls worse (`"metrics": {"near_miss_s": 0.5}` in a rules file).
   std::map<std::string, double> metric_limits;
 };
+
+class JsonNode;
+
+// One key of a rules file. The table of them (GateRuleKeys) is the one
+// list: the reader, `povbench help gate` and the test that holds
+// docs/schemas/gate-rules.schema.json to it all use it.
+struct GateRuleKey {
+  std::string_view key;
+  // Its value in `rules`, as JSON: of GateRules{}, the default.
+  nlohmann::json (*value)(const GateRules& rules);
+  // Sets it from `node`; throws InputError naming the key.
+  void (*read)(const JsonNode& node, GateRules* rules);
+  std::string_view takes;  // What it takes, for help, beyond its default.
+};
+std::span<const GateRuleKey> GateRuleKeys();
 
 // Throws InputError naming the file and key (unknown keys included).
 GateRules ReadGateRules(const std::string& file);

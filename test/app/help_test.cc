@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "report/gate.h"
 #include "test/test_support.h"
 
 namespace povbench {
@@ -78,6 +79,15 @@ TEST(Help, RunListsEveryOptionItAccepts) {
   EXPECT_EQ(count,
             16);  // run declares 16 options, --python and --isolate among them.
   EXPECT_THAT(help.out, HasSubstr("(default: reports/latest.json)"));
+}
+
+// The gate's help lists the rules file's keys from the reader's table.
+TEST(Help, GateHelpNamesEveryRuleKey) {
+  const auto help = testing::RunPovbench("help gate");
+  ASSERT_EQ(help.status, 0) << help.err;
+  for (const GateRuleKey& k : GateRuleKeys()) {
+    EXPECT_THAT(help.out, HasSubstr(std::string(k.key))) << k.key;
+  }
 }
 
 TEST(Help, UsageErrorsPointAtTheHelp) {
