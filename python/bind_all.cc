@@ -34,6 +34,7 @@ void BindAll(py::module_& m) {
   BindObservation(m);
   BindRun(m);
   BindEnv(m);
+  BindOutcomes(m);
   BindStats(m);
 }
 

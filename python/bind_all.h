@@ -5,9 +5,10 @@
 namespace povbench {
 
 // Everything of the compiled module: InputError, observations, runs,
-// environments.
+// environments, the outcome table, statistics.
 void BindAll(pybind11::module_& m);
 void BindEnv(pybind11::module_& m);
+void BindOutcomes(pybind11::module_& m);
 void BindStats(pybind11::module_& m);
 
 }  // namespace povbench

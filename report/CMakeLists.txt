@@ -7,6 +7,7 @@ add_library(povbench_report
   episode_result.cc
   gate.cc
   metrics.cc
+  outcome.cc
   pair_estimates.cc
   power.cc
   report.cc

@@ -12,35 +12,6 @@
 
 namespace povbench {
 
-const char* OutcomeName(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kSuccess:
-      return "success";
-    case Outcome::kCollision:
-      return "collision";
-    case Outcome::kTimeout:
-      return "timeout";
-    case Outcome::kStuck:
-      return "stuck";
-    case Outcome::kPlannerError:
-      return "planner_error";
-    case Outcome::kPlannerTimeout:
-      return "planner_timeout";
-  }
-  return "?";
-}
-
-Outcome OutcomeFromName(const std::string& name) {
-  for (Outcome o :
-       {Outcome::kSuccess, Outcome::kCollision, Outcome::kTimeout,
-        Outcome::kStuck, Outcome::kPlannerError, Outcome::kPlannerTimeout}) {
-    if (name == OutcomeName(o)) {
-      return o;
-    }
-  }
-  throw std::invalid_argument("unknown outcome \"" + name + "\"");
-}
-
 namespace {
 
 double Quantile(const std::vector<double>& sorted, double q) {

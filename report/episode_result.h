@@ -7,21 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/outcome.h"
+
 namespace povbench {
-
-// How an episode ended (docs/formats.md, episodes).
-enum class Outcome {
-  kSuccess,
-  kCollision,
-  kTimeout,
-  kStuck,
-  kPlannerError,
-  kPlannerTimeout  // A wall-clock limit (the suite's `limits`) was passed.
-};
-
-const char* OutcomeName(Outcome outcome);
-// Throws std::invalid_argument for an unknown name.
-Outcome OutcomeFromName(const std::string& name);
 
 struct ComputeStats {
   double mean = 0.0;  // ms

@@ -10,6 +10,7 @@
 #include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "report/metrics.h"
+#include "report/outcome.h"
 
 namespace povbench {
 
@@ -250,36 +251,41 @@ struct LongColumn {
   std::string header;
 };
 
-// Every outcome gets a column, so that a reader sees why episodes failed
-// without the JSON; outcomes of other code (a newer outcome name) follow
-// under their own names.
-std::string OutcomeHeader(const std::string& name) {
-  static const std::map<std::string, std::string> kHeaders = {
-      {"success", "Reached"},
-      {"collision", "Collided"},
-      {"stuck", "Stuck"},
-      {"timeout", "Timed out"},
-      {"planner_error", "Planner error"}};
-  const auto it = kHeaders.find(name);
-  if (it != kHeaders.end()) {
-    return it->second;
-  }
-  std::string header = name;
-  std::replace(header.begin(), header.end(), '_', ' ');
-  return header;
-}
-
-std::vector<std::string> OutcomeNames(const Report& report) {
-  std::vector<std::string> names = {"success", "collision", "stuck", "timeout",
-                                    "planner_error"};
+bool AnyRowHas(const Report& report, std::string_view outcome) {
   for (const SummaryRow& s : report.summary) {
     for (const auto& [name, count] : s.outcomes) {
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
-        names.push_back(name);
+      if (name == outcome) {
+        return true;
       }
     }
   }
-  return names;
+  return false;
+}
+
+// A reader sees why episodes failed without the JSON: the outcomes of the
+// outcome table the tables always count, those any row has, then any name
+// the table lacks (a summary made by other code) under its own name.
+std::vector<LongColumn> OutcomeColumns(const Report& report) {
+  std::vector<LongColumn> columns;
+  for (const OutcomeDef& o : kOutcomes) {
+    if (o.always_counted || AnyRowHas(report, o.name)) {
+      columns.push_back({LongColumn::Kind::kOutcome, nullptr,
+                         std::string(o.name), std::string(o.label)});
+    }
+  }
+  for (const SummaryRow& s : report.summary) {
+    for (const auto& [name, count] : s.outcomes) {
+      const bool listed =
+          std::any_of(columns.begin(), columns.end(),
+                      [&](const LongColumn& c) { return c.outcome == name; });
+      if (FindOutcome(name) == nullptr && !listed) {
+        std::string header = name;
+        std::replace(header.begin(), header.end(), '_', ' ');
+        columns.push_back({LongColumn::Kind::kOutcome, nullptr, name, header});
+      }
+    }
+  }
+  return columns;
 }
 
 // The core metrics, the compute column(s) of `compute`, the optional
@@ -306,9 +312,8 @@ std::vector<LongColumn> Columns(const Report& report, ComputeColumns compute) {
           {LongColumn::Kind::kMetric, &m, "", std::string(m.header)});
     }
   }
-  for (const std::string& name : OutcomeNames(report)) {
-    columns.push_back(
-        {LongColumn::Kind::kOutcome, nullptr, name, OutcomeHeader(name)});
+  for (LongColumn& c : OutcomeColumns(report)) {
+    columns.push_back(std::move(c));
   }
   return columns;
 }

@@ -6,9 +6,14 @@ from . import _povbench
 from .run import load_suite
 from .spaces import Box, Dict
 
-# Outcomes that end an episode by its own doing (Gymnasium's "terminated");
-# a timeout is "truncated".
-_TERMINAL = ("success", "collision", "stuck", "planner_error")
+# How each outcome ends an episode, from the C++ outcome table
+# (report/outcome.h): by the robot's or the planner's doing (Gymnasium's
+# "terminated"), or by a cutoff of simulated or wall-clock time
+# ("truncated"). Every outcome is one or the other.
+_TERMINAL = tuple(o["name"] for o in _povbench.OUTCOMES
+                  if o["env_end"] == "terminated")
+_TRUNCATING = tuple(o["name"] for o in _povbench.OUTCOMES
+                    if o["env_end"] == "truncated")
 
 COLLISION_PENALTY = 10.0
 SUCCESS_BONUS = 10.0
@@ -121,7 +126,7 @@ class Env:
         info = self._info(outcome, self._distance - distance)
         self._distance = distance
         terminated = outcome in _TERMINAL
-        truncated = outcome == "timeout"
+        truncated = outcome in _TRUNCATING
         return (self._core.observation(), float(self.reward_fn(info)),
                 terminated, truncated, info)
 
@@ -190,7 +195,7 @@ class VectorEnv:
                             "goal_distance_m": a})
             for b, a, o in zip(before, after, outcomes)], np.float64)
         terminated = np.array([o in _TERMINAL for o in outcomes])
-        truncated = np.array([o == "timeout" for o in outcomes])
+        truncated = np.array([o in _TRUNCATING for o in outcomes])
         infos = {"outcome": outcomes, "final": finals,
                  "pair": np.array(self._core.pairs)}
         return obs, rewards, terminated, truncated, infos

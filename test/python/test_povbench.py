@@ -296,6 +296,38 @@ class EnvTest(unittest.TestCase):
         self.assertEqual(info["outcome"], "planner_error")
 
 
+class OutcomeTest(TmpDir):
+    """The outcomes Env knows are the C++ table's (report/outcome.h)."""
+
+    def test_every_outcome_terminates_or_truncates_an_env_episode(self):
+        from povbench import env as env_module
+        names = [o["name"] for o in povbench._povbench.OUTCOMES]
+        self.assertEqual(len(names), len(set(names)))
+        self.assertEqual(set(env_module._TERMINAL) | set(env_module._TRUNCATING),
+                         set(names))
+        self.assertFalse(set(env_module._TERMINAL) & set(env_module._TRUNCATING))
+        self.assertEqual(set(env_module._TRUNCATING),
+                         {"timeout", "planner_timeout"})
+        with open(os.path.join(SOURCE, "docs/schemas/report.schema.json")) as f:
+            schema = json.load(f)
+        episode = schema["definitions"]["episode"]["properties"]
+        self.assertEqual(set(episode["outcome"]["enum"]), set(names))
+
+    def test_an_episode_past_the_wall_clock_limit_is_truncated(self):
+        suite = self.out("limited.json")
+        with open(suite, "w") as f:
+            json.dump({"schema": "povbench.suite/1", "name": "limited",
+                       "scenarios": [SMALL], "planners": [{"type": "dwa"}],
+                       "limits": {"episode_s": 0.05}}, f)
+        env = povbench.Env(suite, pair=1)
+        env.reset()
+        time.sleep(0.1)
+        _, _, terminated, truncated, info = env.step((0.0, 0.0))
+        self.assertEqual(info["outcome"], "planner_timeout")
+        self.assertTrue(truncated)
+        self.assertFalse(terminated)
+
+
 class VectorEnvTest(unittest.TestCase):
     def test_batches_reset_finished_envs_and_repeat_with_the_seed(self):
         a = povbench.VectorEnv(SMALL, 3, seed=5, jobs=2)

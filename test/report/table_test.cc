@@ -49,14 +49,18 @@ TEST(Table, TheComputeColumnSaysItsClockAndBothCanBeShown) {
 TEST(Table, EveryOutcomeHasAColumnAndUnknownOnesFollowByName) {
   Report report = ReadReport(kData + "hand_report.json");
   // hand_report.json: a ends 3 successes and 1 collision, b 3 successes
-  // and 1 timeout.
+  // and 1 timeout. Wall-clock limits end none: no column for them.
+  EXPECT_EQ(FormatTables(report, TableFormat::kCsv).find("Planner timeout"),
+            std::string::npos);
   report.summary[1].outcomes.emplace_back("planner_timeout", 2);
+  report.summary[0].outcomes.emplace_back("future_outcome", 1);
   const std::string csv = FormatTables(report, TableFormat::kCsv);
   EXPECT_NE(csv.find("Reached,Collided,Stuck,Timed out,Planner error,"
-                     "planner timeout,best"),
-            std::string::npos);
-  EXPECT_NE(csv.find(",1.023 / 1.023,3,0,0,1,0,2,"), std::string::npos);
-  EXPECT_NE(csv.find(",0.204 / 0.204,3,1,0,0,0,0,"), std::string::npos);
+                     "Planner timeout,future outcome,best"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",1.023 / 1.023,3,0,0,1,0,2,0,"), std::string::npos);
+  EXPECT_NE(csv.find(",0.204 / 0.204,3,1,0,0,0,0,1,"), std::string::npos);
 }
 
 TEST(Table, NumbersByHand) {
