@@ -1,22 +1,32 @@
-# Reports: episode results and the metric table, summaries, statistics,
-# report files, comparison tables, sample sizes (power), the CI gate and
-# merging. Plain data and JSON: no Box2D, no OpenCV, no planners, so any
-# tool can read reports.
+# Reports: episode results, the outcome and metric tables, summaries,
+# statistics, report files, comparison tables and their writers (one per
+# format), sample sizes (power), the CI gate and merging. Plain data and
+# JSON: no Box2D, no OpenCV, no planners, so any tool can read reports.
 add_library(povbench_report
   barn_export.cc
+  best_marks.cc
+  csv_table.cc
   episode_result.cc
   gate.cc
+  html_page.cc
+  html_table.cc
+  latex_table.cc
+  long_columns.cc
+  long_table.cc
+  markdown_table.cc
   metrics.cc
   outcome.cc
   pair_estimates.cc
+  paired_tests_table.cc
   power.cc
   report.cc
   report_io.cc
   stats.cc
   summary.cc
-  html_page.cc
   table.cc
-  trajectory_json.cc)
+  table_writer.cc
+  trajectory_json.cc
+  wide_table.cc)
 target_include_directories(povbench_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_report PUBLIC povbench_common
   nlohmann_json::nlohmann_json)

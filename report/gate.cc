@@ -13,6 +13,7 @@
 #include "report/metrics.h"
 #include "report/pair_estimates.h"
 #include "report/stats.h"
+#include "report/table_writer.h"
 
 namespace povbench {
 
@@ -423,17 +424,23 @@ std::string FormatGate(const GateResult& result) {
                    [](const GateCheck& a, const GateCheck& b) {
                      return !a.passed && b.passed;
                    });
-  std::ostringstream out;
-  out << speed.str();
-  out << "| Result | Scenario | Planner | Rule | Baseline | Now | Limit |\n"
-      << "| --- | --- | --- | --- | ---: | ---: | --- |\n";
+  TableModel table;
+  table.columns = {{"Result", false}, {"Scenario", false}, {"Planner", false},
+                   {"Rule", false},   {"Baseline", true},  {"Now", true},
+                   {"Limit", false}};
   int failed = 0;
   for (const GateCheck& c : checks) {
     failed += !c.passed;
-    out << "| " << (c.passed ? "pass" : "**FAIL**") << " | " << c.scenario
-        << " | " << c.planner << " | " << c.rule << " | " << c.baseline << " | "
-        << c.current << " | " << c.limit << " |\n";
+    table.rows.push_back({{c.passed ? "pass" : "FAIL", !c.passed},
+                          {c.scenario},
+                          {c.planner},
+                          {c.rule},
+                          {c.baseline},
+                          {c.current},
+                          {c.limit}});
   }
+  std::ostringstream out;
+  out << speed.str() << WriteMarkdownTable(table);
   out << "\n"
       << (result.passed ? "gate passed: " : "gate FAILED: ") << failed << " of "
       << checks.size() << " checks failed over " << result.compared_rows

@@ -8,6 +8,7 @@
 
 #include "common/fixed_text.h"
 #include "report/table.h"
+#include "report/table_writer.h"
 
 namespace povbench {
 
@@ -120,12 +121,9 @@ nlohmann::json PageData(const std::vector<Report>& reports,
   return {{"scenarios", scenarios}, {"episodes", episodes}};
 }
 
+// The HTML table writer's escape, the one of the format.
 std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    out += c == '<' ? "&lt;" : c == '&' ? "&amp;" : std::string(1, c);
-  }
-  return out;
+  return HtmlEscape(s);
 }
 
 // Okabe-Ito, as the renders' tracks (render/map_render.cc TrackColour).

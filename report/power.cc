@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/fixed_text.h"
+#include "report/table_writer.h"
 
 namespace povbench {
 
@@ -199,11 +200,11 @@ std::vector<PowerRow> PowerAnalysis(const Report& report,
 
 namespace {
 
-const std::vector<std::string>& Header() {
-  static const std::vector<std::string> header = {
-      "Scenario", "A vs B", "Pairs now",    "K",      "Observed A-B",
-      "s_d",      "Effect", "Pairs needed", "Verdict"};
-  return header;
+// The columns of both tables; the CSV adds a `note`.
+std::vector<TableColumn> Columns() {
+  return {{"Scenario", false}, {"A vs B", false},      {"Pairs now", true},
+          {"K", true},         {"Observed A-B", true}, {"s_d", true},
+          {"Effect", true},    {"Pairs needed", true}, {"Verdict", false}};
 }
 
 std::string KText(const PowerRow& row) {
@@ -223,16 +224,16 @@ std::string Verdict(const PowerRow& row) {
 }
 
 // The cells of a row; `needed` stands for the pairs-needed cell.
-std::vector<std::string> Cells(const PowerRow& row, const std::string& needed) {
-  return {row.scenario,
-          row.a + " vs " + row.b,
-          std::to_string(row.pairs),
-          KText(row),
-          Fixed(row.observed, 3),
-          row.pairs >= 2 ? Fixed(row.sd, 3) : "-",
-          Fixed(row.effect, 3),
-          needed,
-          Verdict(row)};
+TableRow Cells(const PowerRow& row, const std::string& needed) {
+  return {{row.scenario},
+          {row.a + " vs " + row.b},
+          {std::to_string(row.pairs)},
+          {KText(row)},
+          {Fixed(row.observed, 3)},
+          {row.pairs >= 2 ? Fixed(row.sd, 3) : "-"},
+          {Fixed(row.effect, 3)},
+          {needed},
+          {Verdict(row)}};
 }
 
 // A setting as people write it: 0.05, 0.8, 0.001.
@@ -255,15 +256,13 @@ std::string Method(const PowerOptions& options) {
          ".";
 }
 
+// The Markdown table gives a missing count a footnote, [1], [2], ... in
+// order of first use, with the reasons below the table.
 std::string Markdown(const std::vector<PowerRow>& rows,
                      const PowerOptions& options) {
-  std::ostringstream out;
-  out << Method(options) << "\n\n|";
-  for (const std::string& h : Header()) {
-    out << " " << h << " |";
-  }
-  out << "\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
-  std::vector<PowerGap> notes;  // In order of first use: [1], [2], ...
+  TableModel table;
+  table.columns = Columns();
+  std::vector<PowerGap> notes;
   for (const PowerRow& row : rows) {
     std::string needed = row.needed ? Fixed(*row.needed, 0) : "";
     if (!row.needed) {
@@ -273,12 +272,10 @@ std::string Markdown(const std::vector<PowerRow>& rows,
       }
       needed = "- [" + std::to_string(it - notes.begin() + 1) + "]";
     }
-    out << "|";
-    for (const std::string& cell : Cells(row, needed)) {
-      out << " " << cell << " |";
-    }
-    out << "\n";
+    table.rows.push_back(Cells(row, needed));
   }
+  std::ostringstream out;
+  out << Method(options) << "\n\n" << WriteMarkdownTable(table);
   for (size_t i = 0; i < notes.size(); ++i) {
     out << (i == 0 ? "\n" : "") << "- [" << i + 1 << "] "
         << PowerGapText(notes[i]) << "\n";
@@ -286,34 +283,16 @@ std::string Markdown(const std::vector<PowerRow>& rows,
   return out.str();
 }
 
-std::string Quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) {
-    return s;
-  }
-  std::string q = "\"";
-  for (char c : s) {
-    q += c;
-    if (c == '"') {
-      q += '"';
-    }
-  }
-  return q + "\"";
-}
-
+// The CSV gives the reason for a missing count in a last column.
 std::string Csv(const std::vector<PowerRow>& rows) {
-  std::ostringstream out;
-  for (const std::string& h : Header()) {
-    out << Quote(h) << ",";
-  }
-  out << "note\n";
+  TableModel table;
+  table.columns = Columns();
+  table.columns.push_back({"note", false});
   for (const PowerRow& row : rows) {
-    for (const std::string& cell :
-         Cells(row, row.needed ? Fixed(*row.needed, 0) : "-")) {
-      out << Quote(cell) << ",";
-    }
-    out << Quote(PowerGapText(row.gap)) << "\n";
+    table.rows.push_back(Cells(row, row.needed ? Fixed(*row.needed, 0) : "-"));
+    table.rows.back().push_back({PowerGapText(row.gap)});
   }
-  return out.str();
+  return WriteCsvTable(table);
 }
 
 nlohmann::json RowJson(const PowerRow& row) {

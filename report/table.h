@@ -4,11 +4,10 @@
 #include <vector>
 
 #include "report/report.h"
+#include "report/table_model.h"
 
 namespace povbench {
 
-// kHtml: sortable <table>s for the results page (report/html_page.h).
-enum class TableFormat { kMarkdown, kCsv, kLatex, kHtml };
 // Long: a row per (scenario, planner) with every metric. Wide: a row per
 // planner, success rate and SPL per scenario in columns (for ablations and
 // sweeps with many variants).
@@ -23,9 +22,10 @@ enum class ComputeColumns { kWall, kCpu, kBoth };
 // length over the pairs every planner completed, time to goal, collisions,
 // compute p50 / p95 per action (wall, CPU or both), the optional metrics,
 // and the count of every outcome; the best value of each column within a
-// scenario marked (bold in Markdown and LaTeX, a `best` column in CSV);
-// then the paired tests (McNemar exact on success, Wilcoxon signed-rank on
-// path length).
+// scenario marked (bold in Markdown, LaTeX and HTML, a `best` column in
+// CSV); then the paired tests (McNemar exact on success, Wilcoxon
+// signed-rank on path length). The tables are built in
+// report/comparison_tables.h and written by report/table_writer.h.
 std::string FormatTables(const Report& report, TableFormat format,
                          TableLayout layout = TableLayout::kLong,
                          ComputeColumns compute = ComputeColumns::kWall);
