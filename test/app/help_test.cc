@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "app/commands.h"
+#include "report/gate.h"
 #include "test/test_support.h"
 
 namespace povbench {
@@ -116,6 +117,15 @@ TEST(Help, DeclaredDefaultsAreWhatHelpShows) {
             << command << " --" << o.name;
       }
     }
+  }
+}
+
+// The gate's help lists the rules file's keys from the reader's table.
+TEST(Help, GateHelpNamesEveryRuleKey) {
+  const auto help = testing::RunPovbench("help gate");
+  ASSERT_EQ(help.status, 0) << help.err;
+  for (const GateRuleKey& k : GateRuleKeys()) {
+    EXPECT_THAT(help.out, HasSubstr(std::string(k.key))) << k.key;
   }
 }
 
