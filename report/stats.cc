@@ -16,7 +16,10 @@ std::pair<double, double> WilsonInterval(int k, int n, double z) {
   const double centre = (p + z2 / (2.0 * n)) / denominator;
   const double half =
       z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denominator;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 and k = n the bounds are exactly 0 and 1, but centre - half
+  // rounds to a hair above 0 and centre + half to 0.9999999999999999:
+  // an interval must contain its estimate.
+  return {std::clamp(centre - half, 0.0, p), std::clamp(centre + half, p, 1.0)};
 }
 
 double McNemarExactP(int b, int c) {

@@ -79,6 +79,13 @@ void PoolCompute(const std::vector<const EpisodeResult*>& episodes,
   row->compute_cpu_p95_ms = pooled_cpu.Quantile(0.95);
 }
 
+// `interval` widened, if need be, to hold `estimate`.
+std::pair<double, double> Containing(std::pair<double, double> interval,
+                                     double estimate) {
+  return {std::min(interval.first, estimate),
+          std::max(interval.second, estimate)};
+}
+
 SummaryRow SummarizeRow(const std::string& scenario, const std::string& planner,
                         const std::vector<const EpisodeResult*>& episodes,
                         const std::set<std::string>& common_pairs) {
@@ -113,6 +120,14 @@ SummaryRow SummarizeRow(const std::string& scenario, const std::string& planner,
     // not every episode has (BARN score, near-miss time) only when present.
     if (value || m.column != Column::kWhenPresent) {
       row.metrics[std::string(m.summary_key)] = value.value_or(0.0);
+    }
+  }
+  // A percentile bootstrap may, on a skewed sample, leave its estimate
+  // outside; an interval shown beside an estimate must contain it.
+  row.success_ci95 = Containing(row.success_ci95, row.success_rate);
+  for (auto& [key, interval] : row.metric_ci95) {
+    if (const auto it = row.metrics.find(key); it != row.metrics.end()) {
+      interval = Containing(interval, it->second);
     }
   }
   PoolCompute(episodes, &row);

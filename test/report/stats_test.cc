@@ -1,12 +1,33 @@
 // Statistics against published worked examples.
 #include "report/stats.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 namespace povbench {
 namespace {
+
+TEST(Wilson, ContainsItsEstimateAtTheExtremes) {
+  // All successes: the upper bound is exactly 1 (the Wilson bound is
+  // (p + z^2/2n + z sqrt(z^2/4n^2)) / (1 + z^2/n) = 1 at p = 1); none: the
+  // lower is exactly 0. Every interval contains k / n.
+  for (int n : {1, 2, 3, 5, 10, 20, 37, 100, 1000, 100000}) {
+    const auto [lo1, hi1] = WilsonInterval(n, n);
+    EXPECT_EQ(hi1, 1.0) << n;
+    EXPECT_LT(lo1, 1.0) << n;
+    const auto [lo0, hi0] = WilsonInterval(0, n);
+    EXPECT_EQ(lo0, 0.0) << n;
+    EXPECT_GT(hi0, 0.0) << n;
+    for (int k = 0; k <= n; k += std::max(1, n / 7)) {
+      const auto [lo, hi] = WilsonInterval(k, n);
+      const double p = static_cast<double>(k) / n;
+      EXPECT_LE(lo, p) << k << "/" << n;
+      EXPECT_GE(hi, p) << k << "/" << n;
+    }
+  }
+}
 
 TEST(Wilson, NewcombeWorkedExamples) {
   // Newcombe (1998), Statistics in Medicine 17:857-872, Table I, method 3
