@@ -31,6 +31,6 @@ add_subdirectory(navstack)
 add_subdirectory(examples)
 
 add_library(povbench_planners registry/builtin_planners.cc
-  registry/plugin_loader.cc registry/registry.cc)
+  registry/plugin_loader.cc registry/plugin_metadata.cc registry/registry.cc)
 target_link_libraries(povbench_planners PUBLIC povbench_planner_api
   povbench_povnav povbench_dwa povbench_idwa povbench_navstack ${CMAKE_DL_LIBS})

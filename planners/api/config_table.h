@@ -87,6 +87,23 @@ class ConfigTable {
     }
     return *this;
   }
+  // A rule between two fields that each field's own range cannot say
+  // (lambda_stop nearer than lambda0): Check() refuses a config for which
+  // `holds` is false with one ParamError naming `name`, whose problem
+  // names `other` and both values (Drake's ValidateOrThrow, jointly).
+  template <typename A, typename B>
+  ConfigTable& Requires(std::string name, A C::*a, std::string other, B C::*b,
+                        std::function<bool(const A&, const B&)> holds,
+                        std::string relation) {
+    joint_.push_back({[=](const C& c) {
+      if (!holds(c.*a, c.*b)) {
+        throw ParamError(name, relation + " " + other + " (" + name + " = " +
+                                   nlohmann::json(c.*a).dump() + ", " + other +
+                                   " = " + nlohmann::json(c.*b).dump() + ")");
+      }
+    }});
+    return *this;
+  }
   // Marks the last field declared as one added after reports began
   // echoing parameters (ParamSpec::echo_default).
   ConfigTable& EchoOnlyWhenSet() {
@@ -149,6 +166,9 @@ class ConfigTable {
     for (const Field& f : fields_) {
       CheckParam(f.spec, f.get(c));
     }
+    for (const Joint& j : joint_) {
+      j.check(c);
+    }
   }
 
  private:
@@ -169,7 +189,12 @@ class ConfigTable {
     return nullptr;
   }
 
+  struct Joint {
+    std::function<void(const C&)> check;  // Throws ParamError.
+  };
+
   std::vector<Field> fields_;
+  std::vector<Joint> joint_;
 };
 
 }  // namespace povbench

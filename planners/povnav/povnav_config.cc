@@ -94,7 +94,11 @@ const ConfigTable<PovNavConfig>& PovNavConfig::Table() {
                   "corridor of the footprint (with margin) to it on "
                   "visible navigable ground, is driven at directly (0: "
                   "off)")
-          .Include(&C::authors, AuthorsConfig::Table());
+          .Include(&C::authors, AuthorsConfig::Table())
+          .Requires<double, double>(
+              "lambda_stop", &C::lambda_stop, "lambda0", &C::lambda0,
+              [](double stop, double full) { return stop < full; },
+              "must lie nearer than");
   return table;
 }
 

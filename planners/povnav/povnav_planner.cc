@@ -77,9 +77,12 @@ ServoGains Gains(const PovNavConfig& p, const PlannerContext& c,
   g.lambda_stop =
       ProximityPixels(c.camera, frame, p.lambda_stop, "lambda_stop");
   if (g.lambda_stop >= g.lambda0) {
+    // The metres are ordered (PovNavConfig's rule); their rows may not be,
+    // on a camera whose ground ends between them.
     throw ParamError("lambda_stop",
-                     "must lie nearer than lambda0 (the servo slows from "
-                     "lambda0 down to a stop at lambda_stop)");
+                     "lies no nearer than lambda0 in this camera's image "
+                     "(the servo slows from lambda0 down to a stop at "
+                     "lambda_stop)");
   }
   g.phi_stop = p.phi_stop;
   g.k_p = p.k_p;

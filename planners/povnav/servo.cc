@@ -2,8 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace povbench::povnav {
+
+VisualServo::VisualServo(const ServoGains& gains) : gains_(gains) {
+  if (!(gains.lambda0 > gains.lambda_stop)) {
+    throw std::invalid_argument(
+        "the servo's lambda0 must exceed its lambda_stop");
+  }
+}
 
 Action VisualServo::Step(double lambda, double phi, double dt,
                          double phi_per_yaw, double goal_distance) {
@@ -18,7 +26,7 @@ Action VisualServo::Step(double lambda, double phi, double dt,
   previous_phi_ = phi;
   has_previous_ = true;
 
-  const double span = std::max(g.lambda0 - g.lambda_stop, 1e-9);
+  const double span = g.lambda0 - g.lambda_stop;  // > 0 (VisualServo).
   const double proximity =
       std::clamp((lambda - g.lambda_stop) / span, 0.0, 1.0);
   const double alignment =

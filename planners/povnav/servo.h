@@ -38,7 +38,9 @@ struct ServoGains {
 
 class VisualServo {
  public:
-  explicit VisualServo(const ServoGains& gains) : gains_(gains) {}
+  // Throws std::invalid_argument unless lambda0 > lambda_stop: the speed
+  // ramps between them.
+  explicit VisualServo(const ServoGains& gains);
 
   // `phi_per_yaw` is L (> 0); 1 uses the gains as they are.
   // `goal_distance` (m) caps v through goal_speed_gain.

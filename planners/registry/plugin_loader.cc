@@ -1,10 +1,13 @@
 #include "planners/registry/plugin_loader.h"
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "common/input_error.h"
+#include "common/utf8.h"
 #include "planners/api/plugin_abi.h"
+#include "planners/registry/plugin_metadata.h"
 #include <dlfcn.h>
 
 namespace povbench {
@@ -12,6 +15,13 @@ namespace povbench {
 namespace {
 
 using Library = std::shared_ptr<void>;
+
+// A message a plugin wrote into `buffer`: at most `size` bytes even when
+// it left no terminator, as well-formed UTF-8 (a report and a terminal
+// take it as it is).
+std::string PluginMessage(const char* buffer, size_t size) {
+  return SanitizedUtf8(std::string_view(buffer, strnlen(buffer, size)));
+}
 
 // Adapts one C plugin planner instance to the Planner interface.
 class PluginPlanner : public Planner {
@@ -73,7 +83,8 @@ class PluginPlanner : public Planner {
     PovbenchAction action{0.0, 0.0};
     char error[512] = "";
     if (info_->act(state_, &c, &action, error, sizeof(error)) != 0) {
-      throw std::runtime_error(std::string(info_->type) + ": " + error);
+      throw std::runtime_error(std::string(info_->type) + ": " +
+                               PluginMessage(error, sizeof(error)));
     }
     return {action.v, action.omega};
   }
@@ -120,38 +131,15 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
   const PovbenchPlannerInfo* infos = Symbol<PovbenchPlannersFn>(
       handle, "povbench_plugin_planners", path)(&count);
   // A plugin that lies about its list must not crash the loader.
-  constexpr size_t kMaxPlannersPerPlugin = 1000;
-  if (count > 0 && infos == nullptr) {
-    throw InputError(
-        path, "povbench_plugin_planners",
-        "returned no list (NULL) for " + std::to_string(count) + " planners");
-  }
-  if (count > kMaxPlannersPerPlugin) {
-    throw InputError(path, "povbench_plugin_planners",
-                     "claims " + std::to_string(count) +
-                         " planners, more than the limit of " +
-                         std::to_string(kMaxPlannersPerPlugin));
-  }
+  CheckPluginMetadata(infos, count, path);
   std::vector<PlannerInfo> out;
   for (size_t i = 0; i < count; ++i) {
     const PovbenchPlannerInfo* c = &infos[i];
-    if (c->type == nullptr || c->create == nullptr || c->act == nullptr ||
-        c->destroy == nullptr) {
-      throw InputError(path, "povbench_plugin_planners",
-                       "planner " + std::to_string(i) +
-                           " lacks a type or a create/act/destroy function");
-    }
     PlannerInfo info;
     info.type = c->type;
     info.description = c->description ? c->description : "";
     info.origin = path;
     info.default_variants = {{info.type}};
-    if (c->param_count > 0 && c->params == nullptr) {
-      throw InputError(path, "povbench_plugin_planners",
-                       "planner " + std::to_string(i) + " returned no " +
-                           "parameter list (NULL) for " +
-                           std::to_string(c->param_count) + " parameters");
-    }
     for (size_t k = 0; k < c->param_count; ++k) {
       const PovbenchParam& p = c->params[k];
       info.params.push_back(ParamSpec::Number(p.name, p.default_value,
@@ -170,8 +158,8 @@ std::vector<PlannerInfo> LoadPluginPlanners(const std::string& path) {
       char error[512] = "";
       void* state = c->create(numbers.data(), error, sizeof(error));
       if (state == nullptr) {
-        throw std::runtime_error(std::string(c->type) +
-                                 ": create failed: " + error);
+        throw std::runtime_error(std::string(c->type) + ": create failed: " +
+                                 PluginMessage(error, sizeof(error)));
       }
       return std::make_unique<PluginPlanner>(library, c, state, context);
     };

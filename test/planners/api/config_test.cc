@@ -139,3 +139,26 @@ TEST(Config, CriticsEchoOnlyWhenSet) {
 
 }  // namespace
 }  // namespace povbench
+
+namespace povbench {
+namespace {
+
+TEST(Config, JointRulesNameBothFields) {
+  // lambda_stop must lie nearer than lambda0: each alone is in its range.
+  try {
+    PovNavConfig::Table()
+        .FromJson({{"lambda_stop", 3.0}, {"lambda0", 2.5}})
+        .Validate();
+    ADD_FAILURE() << "lambda_stop 3 >= lambda0 2.5 was accepted";
+  } catch (const ParamError& e) {
+    EXPECT_EQ(e.name(), "lambda_stop");
+    EXPECT_EQ(e.problem(),
+              "must lie nearer than lambda0 (lambda_stop = 3.0, lambda0 = "
+              "2.5)");
+  }
+  EXPECT_NO_THROW(
+      PovNavConfig::Table().FromJson({{"lambda_stop", 1.0}}).Validate());
+}
+
+}  // namespace
+}  // namespace povbench
