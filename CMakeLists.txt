@@ -20,6 +20,10 @@ option(POVBENCH_SANITIZE "Build with ASan and UBSan (tests only)" OFF)
 option(POVBENCH_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# A switch on an enum with no `default:` must name every value: a new
+# ShapeKind (world/geometry/shape.h) stops the build at each place that
+# must handle it.
+add_compile_options(-Werror=switch)
 if(POVBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined,float-divide-by-zero
                       -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -8,6 +8,8 @@ add_library(povbench_common
   json_node.cc
   output_lock.cc
   read_file.cc
-  random.cc)
+  palette.cc
+  random.cc
+  scenario_geometry.cc)
 target_include_directories(povbench_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(povbench_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

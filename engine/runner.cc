@@ -324,7 +324,7 @@ RunResult RunSuite(const Suite& suite, const RunOptions& options,
   context["scenarios"] = nlohmann::json::object();
   for (const PreparedScenario& ps : scenarios) {
     context["scenarios"][ps.scenario.name] =
-        ScenarioGeometry(ps.scenario, ps.pairs);
+        ScenarioGeometryJsonOf(ps.scenario, ps.pairs);
   }
   const std::vector<Task> tasks =
       PlanTasks(suite, scenarios, options, done, &result);

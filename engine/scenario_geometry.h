@@ -9,11 +9,13 @@
 
 namespace povbench {
 
-// A scenario as run, for a report's context.scenarios: arena, terrain,
-// every obstacle (generated ones included, boxes as polygons), moving
-// obstacles' waypoints and the pairs with their reference lengths, so
-// that plots and outside tools need not run the generators again.
-nlohmann::json ScenarioGeometry(const Scenario& scenario,
-                                const std::vector<EpisodePair>& pairs);
+// A scenario as run, for a report's context.scenarios
+// (common/scenario_geometry.h): arena, terrain, every obstacle (generated
+// ones included, boxes as polygons, each with the discs and polygons that
+// draw it), moving obstacles' waypoints and the pairs with their reference
+// lengths, so that plots and outside tools need not run the generators
+// again.
+nlohmann::json ScenarioGeometryJsonOf(const Scenario& scenario,
+                                      const std::vector<EpisodePair>& pairs);
 
 }  // namespace povbench

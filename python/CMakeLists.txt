@@ -27,6 +27,7 @@ endif()
 add_library(povbench_python_bindings OBJECT
   bind_all.cc
   bind_env.cc
+  bind_report.cc
   bind_run.cc
   bind_stats.cc
   env_core.cc

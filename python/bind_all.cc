@@ -35,6 +35,7 @@ void BindAll(py::module_& m) {
   BindRun(m);
   BindEnv(m);
   BindStats(m);
+  BindReport(m);
 }
 
 }  // namespace povbench

@@ -9,5 +9,6 @@ namespace povbench {
 void BindAll(pybind11::module_& m);
 void BindEnv(pybind11::module_& m);
 void BindStats(pybind11::module_& m);
+void BindReport(pybind11::module_& m);
 
 }  // namespace povbench

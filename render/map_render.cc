@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/palette.h"
+#include "common/scenario_geometry.h"
 #include "world/geometry/geometry.h"
 #include "world/scenario/semantic_classes.h"
 
@@ -17,20 +19,15 @@ cv::Scalar ClassBgr(const ClassSet& classes, uint8_t id, double lighten = 0.0) {
   return cv::Scalar(mix(rgb[2]), mix(rgb[1]), mix(rgb[0]));
 }
 
+cv::Scalar Bgr(const Rgb& c) {
+  return cv::Scalar(c.b, c.g, c.r);
+}
+
 }  // namespace
 
 cv::Scalar TrackColour(int i) {
-  // Okabe-Ito, BGR.
-  static const cv::Scalar kPalette[] = {
-      {178, 114, 0},    // blue
-      {0, 94, 213},     // vermillion
-      {115, 158, 0},    // bluish green
-      {167, 121, 204},  // reddish purple
-      {0, 159, 230},    // orange
-      {233, 180, 86},   // sky blue
-      {66, 228, 240},   // yellow
-  };
-  return kPalette[((i % 7) + 7) % 7];
+  const int n = static_cast<int>(kTrackPalette.size());
+  return Bgr(kTrackPalette[((i % n) + n) % n]);
 }
 
 cv::Point2d MapPixel(const Scenario& s, const MapStyle& style,
@@ -45,9 +42,9 @@ constexpr double kLegendFont = 0.45;
 constexpr int kLegendLine = 20;
 
 constexpr int kStartRadius = 7;
-const cv::Scalar kStartColour(0, 160, 0);
-const cv::Scalar kGoalColour(0, 0, 220);
-const cv::Scalar kMovingPathColour(90, 90, 90);
+const cv::Scalar kStartBgr = Bgr(kStartColour);
+const cv::Scalar kGoalBgr = Bgr(kGoalColour);
+const cv::Scalar kMovingPathBgr = Bgr(kMovingPathColour);
 
 // A legend entry: the start, the goal, moving obstacles' paths, a track.
 struct LegendItem {
@@ -60,12 +57,12 @@ struct LegendItem {
 std::vector<LegendItem> LegendItems(const Scenario& s,
                                     const std::vector<MapTrack>& tracks) {
   std::vector<LegendItem> items = {
-      {LegendItem::Mark::kStart, "start", kStartColour},
-      {LegendItem::Mark::kGoal, "goal (success radius)", kGoalColour}};
+      {LegendItem::Mark::kStart, "start", kStartBgr},
+      {LegendItem::Mark::kGoal, "goal (success radius)", kGoalBgr}};
   for (const Obstacle& o : s.obstacles) {
     if (o.is_moving()) {
-      items.push_back({LegendItem::Mark::kDashed, "moving obstacle path",
-                       kMovingPathColour});
+      items.push_back(
+          {LegendItem::Mark::kDashed, "moving obstacle path", kMovingPathBgr});
       break;
     }
   }
@@ -161,10 +158,26 @@ void DrawMovingPath(cv::Mat& map, const Scenario& s, const MapStyle& style,
     path.push_back(path[1]);
   }
   for (size_t i = 0; i + 1 < path.size(); ++i) {
-    DashedLine(map, path[i], path[i + 1], kMovingPathColour);
+    DashedLine(map, path[i], path[i + 1], kMovingPathBgr);
   }
   for (size_t i = 1; i < path.size(); ++i) {
-    cv::circle(map, path[i], 3, kMovingPathColour, cv::FILLED, cv::LINE_AA);
+    cv::circle(map, path[i], 3, kMovingPathBgr, cv::FILLED, cv::LINE_AA);
+  }
+}
+
+// A shape from its drawing (Shape::Geometry), as every reader of reports
+// draws it: discs exactly, polygons filled.
+void DrawShape(cv::Mat& map, const Scenario& s, const MapStyle& style,
+               const ShapeDrawing& drawing, const cv::Scalar& colour) {
+  for (const Disc& d : drawing.discs) {
+    cv::circle(map, MapPixel(s, style, d.center),
+               std::max(1, static_cast<int>(d.radius * style.pixels_per_metre)),
+               colour, cv::FILLED, cv::LINE_AA);
+  }
+  for (const PointList& p : drawing.polygons) {
+    cv::fillPoly(
+        map, std::vector<std::vector<cv::Point>>{PolygonPixels(s, style, p)},
+        colour, cv::LINE_AA);
   }
 }
 
@@ -174,18 +187,7 @@ void DrawObstacles(cv::Mat& map, const Scenario& s, const MapStyle& style) {
     if (o.is_moving()) {
       DrawMovingPath(map, s, style, o);
     }
-    const Shape& shape = o.shape;
-    if (shape.is_circle()) {
-      cv::circle(map, MapPixel(s, style, shape.center()),
-                 std::max(1, static_cast<int>(shape.radius() *
-                                              style.pixels_per_metre)),
-                 colour, cv::FILLED, cv::LINE_AA);
-    } else {
-      cv::fillPoly(map,
-                   std::vector<std::vector<cv::Point>>{
-                       PolygonPixels(s, style, shape.outline())},
-                   colour, cv::LINE_AA);
-    }
+    DrawShape(map, s, style, o.shape.Geometry().draw, colour);
   }
 }
 
@@ -222,19 +224,19 @@ void DrawStartAndGoal(cv::Mat& map, const Scenario& s, const MapStyle& style,
                       const Eigen::Vector3d& start,
                       const Eigen::Vector2d& goal) {
   const cv::Point2d sp = MapPixel(s, style, start.head<2>());
-  cv::circle(map, sp, kStartRadius, kStartColour, cv::FILLED, cv::LINE_AA);
+  cv::circle(map, sp, kStartRadius, kStartBgr, cv::FILLED, cv::LINE_AA);
   cv::line(
       map, sp,
       MapPixel(s, style,
                start.head<2>() + 0.8 * Eigen::Vector2d(std::cos(start.z()),
                                                        std::sin(start.z()))),
-      kStartColour, 2, cv::LINE_AA);
+      kStartBgr, 2, cv::LINE_AA);
   const cv::Point2d gp = MapPixel(s, style, goal);
   cv::circle(map, gp,
              std::max(3, static_cast<int>(s.episodes.goal_tolerance *
                                           style.pixels_per_metre)),
-             kGoalColour, 2, cv::LINE_AA);
-  cv::circle(map, gp, 3, kGoalColour, cv::FILLED, cv::LINE_AA);
+             kGoalBgr, 2, cv::LINE_AA);
+  cv::circle(map, gp, 3, kGoalBgr, cv::FILLED, cv::LINE_AA);
 }
 
 // The 5 m scale bar sits in the bottom margin of the arena; the legend's

@@ -36,8 +36,8 @@ cv::Mat RenderMap(const Scenario& scenario, const Eigen::Vector3d& start,
                   const std::vector<MapTrack>& tracks,
                   const MapStyle& style = MapStyle());
 
-// The colour of the i-th planner in maps and plots (a colour-blind-safe
-// palette).
+// The colour of the i-th planner in maps and plots, BGR (common/palette.h,
+// the one palette of the renders, the page and the plots).
 cv::Scalar TrackColour(int i);
 
 // Where a world point lands in an image from RenderMap with this style.

@@ -13,7 +13,9 @@ Writes PNG and SVG, sized for a paper's column (3.5 in wide):
                              with the 5th-95th percentile of episodes (C1)
   trajectories_<env>.{...}   every planner's trajectories on the map (paper
                              Fig. env maps; needs a run with --trajectories)
-Matplotlib comes from Debian's python3-matplotlib (scripts/plot installs it).
+Matplotlib comes from Debian's python3-matplotlib (scripts/plot installs it);
+the palette, the scenario geometry's reader and the trajectory codec from
+the povbench module in build/python (scripts/build makes it).
 """
 import argparse
 import json
@@ -27,10 +29,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
-# Okabe-Ito, colour-blind safe, in the order the C++ maps use; then Tol's
-# muted colours for the ninth variant on.
-PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9",
-           "#F0E442", "#000000", "#999999", "#882255", "#44AA99", "#332288"]
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "build", "python"))
+try:
+    from povbench.report import (palette, scenario_geometry,  # noqa: E402
+                                 trajectory_samples)
+except ImportError as error:
+    sys.exit(f"plot_report.py needs the povbench module in build/python "
+             f"(scripts/build makes it): {error}")
+
+# The one palette of the renders, the page and these figures
+# (common/palette.h): planners' tracks, start, goal, failed tracks.
+COLOURS = palette()
+PALETTE = COLOURS["tracks"]
 GREY = (0.55, 0.55, 0.55)
 
 
@@ -243,11 +254,21 @@ def compute_time(report, out):
     save(fig, out, "compute_time")
 
 
+def draw_obstacle(ax, obstacle, colour):
+    """An obstacle from its drawing, whatever its kind: discs [x, y, r] and
+    polygons filled in its colour."""
+    for x, y, r in obstacle["draw"]["discs"]:
+        ax.add_patch(Circle((x, y), r, color=colour, lw=0, zorder=1))
+    for points in obstacle["draw"]["polygons"]:
+        ax.add_patch(Polygon(points, color=colour, lw=0, zorder=1))
+
+
 def trajectories(report, out, scenario):
     geometry = report.get("context", {}).get("scenarios", {}).get(scenario)
     if geometry is None:
         print(f"the report has no geometry of {scenario}", file=sys.stderr)
         return
+    geometry = scenario_geometry(geometry)  # Typed, with its defaults.
     planners = order(report, "planners")
     episodes = [e for e in report["episodes"] if e["scenario"] == scenario]
     if not any("trajectory" in e for e in episodes):
@@ -260,29 +281,25 @@ def trajectories(report, out, scenario):
     for i, p in enumerate(planners):
         ax = axes[0][i]
         ax.add_patch(plt.Rectangle((0, 0), sx, sy, color=class_colour(
-            report, geometry.get("ground", "grass"), ground=True), zorder=0))
-        for r in geometry.get("regions", []):
+            report, geometry["ground"], ground=True), zorder=0))
+        for r in geometry["regions"]:
             ax.add_patch(Polygon(r["polygon"], color=class_colour(report, r["class"], ground=True),
                                  zorder=0.5))
         for o in geometry["obstacles"]:
-            c = class_colour(report, o["class"])
-            if o["shape"] == "circle":
-                ax.add_patch(Circle(o["center"], o["radius"], color=c, lw=0, zorder=1))
-            else:
-                ax.add_patch(Polygon(o["points"], color=c, lw=0, zorder=1))
+            draw_obstacle(ax, o, class_colour(report, o["class"]))
         for e in episodes:
             if e["planner"] != p or "trajectory" not in e:
                 continue
             xs = [t[1] for t in e["trajectory"]]
             ys = [t[2] for t in e["trajectory"]]
             ok = e["outcome"] == "success"
-            ax.plot(xs, ys, color=PALETTE[i % len(PALETTE)] if ok else "#888888",
+            ax.plot(xs, ys, color=PALETTE[i % len(PALETTE)] if ok else COLOURS["failed_track"],
                     lw=0.7, alpha=0.9 if ok else 0.7, zorder=2)
             if not ok:
                 ax.plot(xs[-1], ys[-1], "x", color="black", ms=3, mew=0.8, zorder=3)
-        for pair in geometry.get("pairs", []):
-            ax.plot(*pair["start"][:2], "o", color="#00a000", ms=2, zorder=3)
-            ax.plot(*pair["goal"], "s", color="#d00000", ms=2, zorder=3)
+        for pair in geometry["pairs"]:
+            ax.plot(*pair["start"][:2], "o", color=COLOURS["start"], ms=2, zorder=3)
+            ax.plot(*pair["goal"], "s", color=COLOURS["goal"], ms=2, zorder=3)
         ax.set_xlim(0, sx)
         ax.set_ylim(0, sy)
         ax.set_aspect("equal")
@@ -300,20 +317,13 @@ def trajectories(report, out, scenario):
 
 
 def expand_trajectories(report):
-    """Turns each episode's trajectory_d2 (docs/formats.md: six integers a
-    sample, the second differences of each field in thousandths) into the
-    list [[t, x, y, yaw, v, omega], ...] that older reports hold, so the
-    plots read either."""
+    """Turns each episode's trajectory_d2 (docs/formats.md) into the list
+    [[t, x, y, yaw, v, omega], ...] that older reports hold, so the plots
+    read either; decoded by the reports' own C++ (povbench.report)."""
     for e in report.get("episodes", []):
-        d2 = e.pop("trajectory_d2", None)
-        if d2 is None:
-            continue
-        units, delta, samples = [0] * 6, [0] * 6, []
-        for k in range(0, len(d2), 6):
-            delta = [d + s for d, s in zip(delta, d2[k:k + 6])]
-            units = [u + d for u, d in zip(units, delta)]
-            samples.append([u / 1000 for u in units])
-        e["trajectory"] = samples
+        if "trajectory_d2" in e:
+            e["trajectory"] = trajectory_samples(e)
+            del e["trajectory_d2"]
 
 
 def main():

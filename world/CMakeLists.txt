@@ -9,7 +9,7 @@
 add_library(povbench_geometry geometry/geometry.cc geometry/pose2.cc
   geometry/robot_spec.cc geometry/shape.cc)
 target_include_directories(povbench_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(povbench_geometry PUBLIC Eigen3::Eigen)
+target_link_libraries(povbench_geometry PUBLIC Eigen3::Eigen povbench_common)
 
 add_library(povbench_camera_model sensors/camera_model.cc)
 target_include_directories(povbench_camera_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -172,10 +172,15 @@ double FootprintPolygonDistance(const FootprintPose& pose, double hx, double hy,
 
 double FootprintShapeDistance(const FootprintPose& pose, double hx, double hy,
                               const Shape& shape, double bound) {
-  return shape.is_circle()
-             ? FootprintCircleDistance(pose, hx, hy, shape.center(),
-                                       shape.radius())
-             : FootprintPolygonDistance(pose, hx, hy, shape.outline(), bound);
+  switch (shape.kind()) {
+    case ShapeKind::kCircle:
+      return FootprintCircleDistance(pose, hx, hy, shape.center(),
+                                     shape.radius());
+    case ShapeKind::kBox:
+    case ShapeKind::kPolygon:
+      return FootprintPolygonDistance(pose, hx, hy, shape.outline(), bound);
+  }
+  return 0.0;  // Not reached: the switch is exhaustive.
 }
 
 }  // namespace povbench::motion

@@ -252,12 +252,19 @@ ShapeObstacleField::ShapeObstacleField(std::vector<Shape> shapes)
     Box box{bounds_.back().center - Vector2d::Constant(bounds_.back().radius),
             bounds_.back().center + Vector2d::Constant(bounds_.back().radius),
             false};
-    if (!s.is_circle() && !s.outline().empty()) {
-      box = {s.outline().front(), s.outline().front(), true};
-      for (const Vector2d& p : s.outline()) {
-        box.lo = box.lo.cwiseMin(p);
-        box.hi = box.hi.cwiseMax(p);
-      }
+    switch (s.kind()) {
+      case ShapeKind::kCircle:
+        break;
+      case ShapeKind::kBox:
+      case ShapeKind::kPolygon:
+        if (!s.outline().empty()) {
+          box = {s.outline().front(), s.outline().front(), true};
+          for (const Vector2d& p : s.outline()) {
+            box.lo = box.lo.cwiseMin(p);
+            box.hi = box.hi.cwiseMax(p);
+          }
+        }
+        break;
     }
     boxes_.push_back(box);
   }

@@ -10,7 +10,8 @@ as pandas DataFrames, and a gym-style environment (docs/python.md).
 from ._povbench import (CameraModel, InputError, Observation,
                         PlannerContext, RobotSpec, Suite, Trace)
 from .planner import Planner
-from .report import Report, load_report
+from .report import (Report, load_report, palette, scenario_geometry,
+                     trajectory_from_d2, trajectory_samples, trajectory_to_d2)
 from .run import RunResult, load_suite, planners, run, run_episode
 from .spaces import Box, Dict
 from .env import Env, VectorEnv, default_reward
@@ -19,5 +20,6 @@ __all__ = [
     "Box", "CameraModel", "Dict", "Env", "InputError", "Observation",
     "Planner", "PlannerContext", "Report", "RobotSpec", "RunResult", "Suite",
     "Trace", "VectorEnv", "default_reward", "load_report", "load_suite",
-    "planners", "run", "run_episode",
+    "palette", "planners", "run", "run_episode", "scenario_geometry",
+    "trajectory_from_d2", "trajectory_samples", "trajectory_to_d2",
 ]

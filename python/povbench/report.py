@@ -2,6 +2,10 @@
 DataFrames."""
 
 from . import _povbench
+# The compact trajectory codec, the scenario geometry's reader and the
+# pictures' palette, from the C++ core, never copied here.
+from ._povbench import (palette, scenario_geometry, trajectory_from_d2,
+                        trajectory_to_d2)
 
 # Nested keys of an episode or summary row that become columns of their own,
 # named "<key>.<field>" (compute_ms.p50, ...).
@@ -10,27 +14,15 @@ _NESTED = ("compute_ms", "compute_cpu_ms", "outcomes")
 _LISTS = ("trajectory", "trajectory_d2", "compute_hist",
           "compute_cpu_hist")
 
-# trajectory_d2 (docs/formats.md): six integers a sample, the second
-# differences of each field in thousandths of (s, m, m, rad, m/s, rad/s).
-_TRAJECTORY_FIELDS = 6
-_TRAJECTORY_UNITS = 1000
-
 
 def trajectory_samples(episode):
     """An episode's trajectory as [[t, x, y, yaw, v, omega], ...] (s, m, m,
     rad, m/s, rad/s), from either form a report may hold: the compact
-    trajectory_d2 or the older trajectory; [] when it has none."""
+    trajectory_d2 (decoded by the C++ that reads reports,
+    report/trajectory_json.h) or the older trajectory; [] when it has
+    none."""
     if "trajectory_d2" in episode:
-        d2 = episode["trajectory_d2"]
-        units = [0] * _TRAJECTORY_FIELDS
-        delta = [0] * _TRAJECTORY_FIELDS
-        samples = []
-        for k in range(0, len(d2), _TRAJECTORY_FIELDS):
-            for i in range(_TRAJECTORY_FIELDS):
-                delta[i] += d2[k + i]
-                units[i] += delta[i]
-            samples.append([u / _TRAJECTORY_UNITS for u in units])
-        return samples
+        return trajectory_from_d2(episode["trajectory_d2"])
     return episode.get("trajectory", [])
 
 

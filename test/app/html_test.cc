@@ -15,6 +15,7 @@
 namespace povbench {
 namespace {
 
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -95,6 +96,30 @@ TEST(Html, ARunWithTrajectoriesGetsAReplaySlider) {
   const std::string dom = Chromium(page, dir + "/shot.png", &log);
   EXPECT_THAT(dom, HasSubstr("id=\"replay\"")) << log;
   EXPECT_THAT(dom, HasSubstr("<polyline"));
+  EXPECT_THAT(log, Not(HasSubstr("Uncaught")));
+}
+
+// Every shape kind reaches the page as discs and polygons
+// (context.scenarios' `draw`), each in its class colour.
+TEST(Html, TheMapDrawsEveryShapeKindFromItsDrawing) {
+  const std::string dir = testing::TempDir("html-shapes");
+  const auto run = testing::RunPovbench(
+      "run " + testing::SourcePath("test/python/data/every_shape.json") +
+      " --planners dwa-full --trajectories --quiet --out " + dir + "/r.json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string page = dir + "/r.html";
+  ASSERT_EQ(
+      testing::RunPovbench("html " + dir + "/r.json --out " + page).status, 0);
+  std::string log;
+  const std::string dom = Chromium(page, dir + "/shot.png", &log);
+  EXPECT_THAT(dom, HasSubstr("data-ready=\"1\"")) << log;
+  // Tree (a circle) and person (a moving circle) as discs, rock (a box)
+  // and building (a polygon) as polygons; the person's path dashed.
+  EXPECT_THAT(dom, ContainsRegex("<circle [^>]*fill=\"rgb\\(100,60,25\\)\""));
+  EXPECT_THAT(dom, ContainsRegex("<circle [^>]*fill=\"rgb\\(240,30,180\\)\""));
+  EXPECT_THAT(dom, ContainsRegex("<polygon [^>]*fill=\"rgb\\(85,75,110\\)\""));
+  EXPECT_THAT(dom, ContainsRegex("<polygon [^>]*fill=\"rgb\\(190,80,60\\)\""));
+  EXPECT_THAT(dom, HasSubstr("stroke-dasharray=\"4 3\""));
   EXPECT_THAT(log, Not(HasSubstr("Uncaught")));
 }
 

@@ -20,6 +20,7 @@ import povbench
 SOURCE = os.environ.get("POVBENCH_SOURCE_DIR", os.getcwd())
 BUILD = os.environ.get("POVBENCH_BUILD_DIR", os.path.join(SOURCE, "build"))
 SMALL = os.path.join(SOURCE, "test/python/data/small.json")
+EVERY_SHAPE = os.path.join(SOURCE, "test/python/data/every_shape.json")
 ENV1 = os.path.join(SOURCE, "scenarios/env1.json")
 PLUGIN = os.path.join(BUILD, "libpovbench_goal_seeker.so")
 POVBENCH = os.path.join(BUILD, "povbench")
@@ -540,6 +541,105 @@ class ReportTest(TmpDir):
             self.assertNotIn("trajectory_d2", report.episodes[0])
         self.assertEqual(povbench.report.trajectory_samples(
             self.episode(trajectory_d2=d2)), expected)
+
+
+class ReportCodecTest(TmpDir):
+    """The C++ codec of trajectory_d2, the scenario geometry's reader and the
+    palette, bound to Python (python/bind_report.cc)."""
+
+    # As in ReportTest: second differences of thousandths, summed by hand.
+    D2 = [0, 1000, 0, 100, 0, 0,
+          100, -950, 0, -100, 500, 0,
+          0, 0, 0, -10, -500, 0]
+    SAMPLES = [[0.0, 1.0, 0.0, 0.1, 0.0, 0.0],
+               [0.1, 1.05, 0.0, 0.1, 0.5, 0.0],
+               [0.2, 1.1, 0.0, 0.09, 0.5, 0.0]]
+
+    def test_d2_decodes_and_encodes_as_the_reports_do(self):
+        self.assertEqual(povbench.trajectory_from_d2(self.D2), self.SAMPLES)
+        self.assertEqual(povbench.trajectory_to_d2(self.SAMPLES), self.D2)
+        self.assertEqual(povbench.trajectory_from_d2([]), [])
+        with self.assertRaises(ValueError):
+            povbench.trajectory_from_d2(self.D2[:-1])
+        with self.assertRaises(TypeError):
+            povbench.trajectory_from_d2([0.5] * 6)
+
+    def test_a_compacted_report_decodes_to_its_run_trajectories(self):
+        povbench.run(SMALL, out=self.out("r.json"), pairs=2, trajectories=True,
+                     plugins=[PLUGIN], planners=["goal-seeker"])
+        merge = subprocess.run(
+            [POVBENCH, "merge", "--compact-trajectories", "--out",
+             self.out("c.json"), self.out("r.json")], capture_output=True)
+        self.assertEqual(merge.returncode, 0, merge.stderr)
+        with open(self.out("r.json")) as f:
+            full = json.load(f)["episodes"]
+        with open(self.out("c.json")) as f:
+            compact = json.load(f)["episodes"]
+        for a, b in zip(full, compact):
+            samples = povbench.trajectory_from_d2(b["trajectory_d2"])
+            self.assertEqual(povbench.trajectory_to_d2(samples),
+                             b["trajectory_d2"])
+            self.assertEqual(len(samples), len(a["trajectory"]))
+            for s, t in zip(samples, a["trajectory"]):
+                for x, y in zip(s, t):  # Thousandths of what the run wrote.
+                    self.assertLessEqual(abs(x - y), 0.0005 + 1e-9)
+
+    def test_geometry_reads_with_defaults_and_draws_old_reports(self):
+        g = povbench.scenario_geometry({})
+        self.assertEqual(g["arena"], [30.0, 30.0])
+        self.assertEqual(g["ground"], "grass")
+        self.assertEqual(g["goal_tolerance"], 0.5)
+        old = {"obstacles": [{"class": "tree", "shape": "circle",
+                              "center": [1, 2], "radius": 0.5}]}
+        draw = povbench.scenario_geometry(old)["obstacles"][0]["draw"]
+        self.assertEqual(draw, {"discs": [[1.0, 2.0, 0.5]], "polygons": []})
+
+    def test_palette_is_the_renders(self):
+        colours = povbench.palette()
+        self.assertEqual(colours["tracks"][:2], ["#0072b2", "#d55e00"])
+        self.assertEqual(colours["start"], "#00a000")
+        self.assertEqual(colours["goal"], "#dc0000")
+
+
+class PlotTest(TmpDir):
+    """scripts/plot_report.py draws a scenario with every shape kind from the
+    report's generic drawing."""
+
+    def test_every_shape_kind_is_drawn_in_its_class_colour(self):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        from matplotlib.patches import Circle, Polygon
+        sys.path.insert(0, os.path.join(SOURCE, "scripts"))
+        import plot_report
+
+        povbench.run(EVERY_SHAPE, out=self.out("r.json"), trajectories=True,
+                     plugins=[PLUGIN], planners=["goal-seeker"])
+        with open(self.out("r.json")) as f:
+            report = json.load(f)
+        raw = report["context"]["scenarios"]["every_shape"]
+        geometry = povbench.scenario_geometry(raw)
+        fig, ax = plt.subplots()
+        for o in geometry["obstacles"]:
+            plot_report.draw_obstacle(
+                ax, o, plot_report.class_colour(report, o["class"]))
+        circles = [p for p in ax.patches if isinstance(p, Circle)]
+        polygons = [p for p in ax.patches if isinstance(p, Polygon)]
+        plt.close(fig)
+        # Tree and person as circles, rock (a box) and building as polygons.
+        self.assertEqual(len(circles), 2)
+        self.assertEqual(len(polygons), 2)
+        self.assertEqual(circles[0].center, (4.0, 8.0))
+        self.assertEqual(circles[0].radius, 0.6)
+        tree = tuple(c / 255 for c in report["context"]["classes"]["tree"])
+        self.assertEqual(tuple(circles[0].get_facecolor()[:3]), tree)
+        self.assertEqual(len(polygons[0].get_xy()), 5)  # Closed: 4 + 1.
+        # The whole figure, as scripts/plot makes it.
+        plot_report.style()
+        plot_report.expand_trajectories(report)
+        plot_report.trajectories(report, self.dir, "every_shape")
+        self.assertTrue(os.path.exists(
+            os.path.join(self.dir, "trajectories_every_shape.png")))
 
 
 if __name__ == "__main__":

@@ -57,6 +57,20 @@ TEST(Render, MapHasTheSizeAndTheColoursAtKnownPlaces) {
   EXPECT_GT(ground[1], ground[0]);  // Greenish.
 }
 
+TEST(Render, MapDrawsEveryShapeKindInItsClassColour) {
+  const Scenario s =
+      LoadScenario(testing::SourcePath("test/python/data/every_shape.json"));
+  MapStyle style;
+  const cv::Mat map = RenderMap(s, {1.0, 1.0, 0.0}, {11.0, 11.0}, {}, style);
+  EXPECT_EQ(At(map, MapPixel(s, style, {4.0, 8.0})), ClassBgr("tree"));
+  EXPECT_EQ(At(map, MapPixel(s, style, {8.0, 4.0})), ClassBgr("rock"));
+  EXPECT_EQ(At(map, MapPixel(s, style, {8.5, 8.7})), ClassBgr("building"));
+  EXPECT_EQ(At(map, MapPixel(s, style, {3.0, 3.0})), ClassBgr("person"));
+  // Just outside the circle, and in the polygon's notch: ground.
+  EXPECT_NE(At(map, MapPixel(s, style, {4.0, 8.7})), ClassBgr("tree"));
+  EXPECT_NE(At(map, MapPixel(s, style, {7.6, 9.5})), ClassBgr("building"));
+}
+
 TEST(Render, PlanningImageSitsBesideTheLabelView) {
   const CameraModel camera{CameraSpec{}};
   Observation o;

@@ -4,10 +4,21 @@
 
 #include <Eigen/Core>
 
+#include "common/scenario_geometry.h"
 #include "world/geometry/geometry.h"
 #include "world/geometry/pose2.h"
 
 namespace povbench {
+
+// The kinds of obstacle shape, in the style of Box2D's b2ShapeType. Every
+// place that tells shapes apart switches on the kind with no `default:`,
+// so that -Wswitch (an error here, CMakeLists.txt) names each place a new
+// kind must be handled.
+enum class ShapeKind {
+  kCircle,   // centre, radius.
+  kBox,      // a 4-point polygon, one convex piece for Box2D.
+  kPolygon,  // a simple counter-clockwise polygon.
+};
 
 // The one obstacle shape of povbench: a circle (centre, radius) or a simple
 // counter-clockwise polygon (outline); a box is a 4-point polygon. Scenario
@@ -19,13 +30,11 @@ namespace povbench {
 // one (the world gives Box2D's centroid). A moving obstacle's motion moves
 // its reference point.
 //
-// A new kind of shape (say, a capsule) is added here and in shape.cc, and
-// in the few places that must know the kind: the Box2D fixtures
-// (world/sim/world.cc CreateObstacle, ShapeOf), the drawings
-// (render/map_render.cc), the geometry JSON of reports
-// (engine/scenario_geometry.cc), the shortest path's circles
-// (CornerCircles below) and the footprint distances of the planners
-// (planners/motion/obstacle_field.cc).
+// A new kind of shape (say, a capsule) is a ShapeKind, its maker and the
+// cases of the switches in shape.cc, the Box2D fixtures
+// (world/sim/world.cc) and the footprint distance of the planners
+// (planners/motion/footprint_distance.cc); the compiler names each. Readers
+// of reports and the renders draw it from Drawing() (docs/architecture.md).
 class Shape {
  public:
   struct Circle {
@@ -45,7 +54,7 @@ class Shape {
   // The same with a given reference point.
   static Shape MakePolygon(Polygon outline, const Eigen::Vector2d& reference);
 
-  bool is_circle() const { return is_circle_; }
+  ShapeKind kind() const { return kind_; }
   const Eigen::Vector2d& center() const { return center_; }
   double radius() const { return radius_; }            // 0 for polygons.
   const Polygon& outline() const { return outline_; }  // Empty for circles.
@@ -77,13 +86,16 @@ class Shape {
   // another polygon its ear-clipping triangles; empty for circles.
   std::vector<Polygon> ConvexPieces() const;
 
+  // The shape as reports hold it (common/scenario_geometry.h): its kind's
+  // keys, and the discs and polygons every reader draws it from.
+  ShapeGeometry Geometry() const;
+
   // This shape seen in the frame of `frame` (points given in its parent
   // frame), the reference point with it.
   Shape InFrameOf(const Pose2& frame) const;
 
  private:
-  bool is_circle_ = true;
-  bool is_box_ = false;  // One convex piece for Box2D.
+  ShapeKind kind_ = ShapeKind::kCircle;
   Eigen::Vector2d center_ = Eigen::Vector2d::Zero();
   double radius_ = 0.0;
   Polygon outline_;

@@ -79,7 +79,7 @@ size_t PickKind(const std::vector<GeneratedClass>& classes, Rng& rng) {
 
 double DrawBound(const GeneratedClass& c, Rng& rng, double* side_a,
                  double* side_b) {
-  if (c.shape == ShapeKind::kCircle) {
+  if (c.shape == GeneratedShape::kCircle) {
     return rng.Uniform(c.radius.x(), std::nextafter(c.radius.y(), INFINITY));
   }
   *side_a =
@@ -172,7 +172,7 @@ class Packer {
       // The height is drawn before the yaw: keep the order of the draws.
       o.height =
           rng_.Uniform(c.height.x(), std::nextafter(c.height.y(), INFINITY));
-      if (c.shape == ShapeKind::kCircle) {
+      if (c.shape == GeneratedShape::kCircle) {
         o.shape = Shape::MakeCircle(placed_[i].center, placed_[i].bound);
       } else {
         const double yaw = rng_.Uniform(-std::numbers::pi, std::numbers::pi);
@@ -189,7 +189,7 @@ class Packer {
     double max_bound = 0.0;
     for (const GeneratedClass& c : spec.classes) {
       max_bound =
-          std::max(max_bound, c.shape == ShapeKind::kCircle
+          std::max(max_bound, c.shape == GeneratedShape::kCircle
                                   ? c.radius.y()
                                   : 0.5 * std::sqrt(2.0) * c.box_side.y());
     }

@@ -10,15 +10,16 @@
 namespace povbench {
 
 // What a generator places: a spec of what to draw, not a shape (the drawn
-// obstacle's Shape is a circle or a box polygon).
-enum class ShapeKind { kCircle, kBox };
+// obstacle's Shape is a circle or a box, ShapeKind). Its own list, since
+// generators place only these two of the kinds.
+enum class GeneratedShape { kCircle, kBox };
 
 // One kind of obstacle a generator places: a circle of radius in `radius`
 // or a box with sides in `box_side` (random yaw), of height in `height`.
 struct GeneratedClass {
   uint8_t class_id = 0;
   double weight = 1.0;
-  ShapeKind shape = ShapeKind::kCircle;
+  GeneratedShape shape = GeneratedShape::kCircle;
   Eigen::Vector2d radius{0.2, 0.5};
   Eigen::Vector2d box_side{0.3, 0.8};
   Eigen::Vector2d height{2.0, 4.0};

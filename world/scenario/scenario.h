@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_node.h"
+#include "common/scenario_geometry.h"
 #include "world/geometry/geometry.h"
 #include "world/geometry/robot_spec.h"
 #include "world/geometry/shape.h"
@@ -59,7 +60,7 @@ struct EpisodeSpec {
   double max_distance = 25.0;
   double clearance = 0.6;  // Of start and goal from every obstacle.
   double time_limit = 120.0;
-  double goal_tolerance = 0.5;
+  double goal_tolerance = kDefaultGoalTolerance;
   // "stuck": the distance to the goal has not dropped by stuck_progress
   // metres within the last stuck_window seconds.
   double stuck_window = 20.0;
@@ -92,12 +93,12 @@ struct Scenario {
   std::string file;  // Where it was read from ("" if built in code).
   std::string name;
   std::string description;
-  Eigen::Vector2d arena_size{30.0, 30.0};
+  Eigen::Vector2d arena_size{kDefaultArenaWidth, kDefaultArenaHeight};
   bool walls = true;
   double wall_height = 1.5;
   double wall_thickness = 0.5;
   ClassSet classes;          // The built-in classes and the declared ones.
-  uint8_t ground_class = 1;  // grass
+  uint8_t ground_class = 1;  // kDefaultGroundClass, grass (a test checks)
   std::vector<TerrainRegion> regions;
   NavigableTable navigable{};
   std::vector<std::string> navigable_names;

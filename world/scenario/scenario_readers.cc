@@ -124,10 +124,10 @@ GeneratedClass ReadGeneratedClass(const JsonNode& node, const Scenario& s) {
   const std::string shape = node.StringOr("shape", "circle");
   ExpectShapeKeys(node, shape);
   if (shape == "circle") {
-    c.shape = ShapeKind::kCircle;
+    c.shape = GeneratedShape::kCircle;
     c.radius = PositiveRange(node.At("radius"));
   } else if (shape == "box") {
-    c.shape = ShapeKind::kBox;
+    c.shape = GeneratedShape::kBox;
     c.box_side = PositiveRange(node.At("size"));
   } else {
     node.At("shape").Fail("generators place \"circle\" or \"box\", not \"" +

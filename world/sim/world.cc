@@ -99,6 +99,39 @@ class World::ContactCounter : public b2ContactListener {
   World* world_;
 };
 
+namespace {
+
+// The fixtures of one obstacle shape on its body.
+void CreateShapeFixtures(const Shape& shape, b2FixtureDef* fixture,
+                         b2Body* body) {
+  switch (shape.kind()) {
+    case ShapeKind::kCircle: {
+      b2CircleShape circle;
+      circle.m_radius = static_cast<float>(shape.radius());
+      fixture->shape = &circle;
+      body->CreateFixture(fixture);
+      return;
+    }
+    case ShapeKind::kBox:
+    case ShapeKind::kPolygon:
+      // Box2D polygons are convex with at most 8 vertices, in the body's
+      // frame.
+      for (const Polygon& piece : shape.ConvexPieces()) {
+        std::vector<b2Vec2> vertices;
+        for (const Vector2d& p : piece) {
+          vertices.push_back(ToB2(p - shape.center()));
+        }
+        b2PolygonShape polygon;
+        polygon.Set(vertices.data(), static_cast<int32>(vertices.size()));
+        fixture->shape = &polygon;
+        body->CreateFixture(fixture);
+      }
+      return;
+  }
+}
+
+}  // namespace
+
 World::World(const Scenario& scenario, const Pose2& start)
     : scenario_(scenario),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
@@ -129,25 +162,7 @@ void World::CreateObstacle(size_t index) {
 
   b2FixtureDef fixture;
   fixture.userData.pointer = tag;
-  if (o.shape.is_circle()) {
-    b2CircleShape circle;
-    circle.m_radius = static_cast<float>(o.shape.radius());
-    fixture.shape = &circle;
-    body->CreateFixture(&fixture);
-  } else {
-    // Box2D polygons are convex with at most 8 vertices, in the body's
-    // frame.
-    for (const Polygon& piece : o.shape.ConvexPieces()) {
-      std::vector<b2Vec2> vertices;
-      for (const Vector2d& p : piece) {
-        vertices.push_back(ToB2(p - o.shape.center()));
-      }
-      b2PolygonShape polygon;
-      polygon.Set(vertices.data(), static_cast<int32>(vertices.size()));
-      fixture.shape = &polygon;
-      body->CreateFixture(&fixture);
-    }
-  }
+  CreateShapeFixtures(o.shape, &fixture, body);
   if (o.is_moving()) {
     movers_.emplace_back(body, index);
   }

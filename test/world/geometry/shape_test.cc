@@ -50,7 +50,7 @@ TEST(Shape, BoundingRadiusOfATriangle) {
 
 TEST(Shape, BoxIsAFourPointPolygonAboutItsCentre) {
   const Shape box = Shape::MakeBox({2, 1}, {4, 2}, 0.0);
-  EXPECT_FALSE(box.is_circle());
+  EXPECT_NE(box.kind(), ShapeKind::kCircle);
   ASSERT_EQ(box.outline().size(), 4u);
   EXPECT_EQ(box.center(), Vector2d(2, 1));
   // Half diagonal of a 4 x 2 box.

@@ -51,7 +51,7 @@ std::string OneModel(const std::string& collision) {
 
 void ExpectCircle(const Obstacle& o, double x, double y, double radius,
                   double height) {
-  EXPECT_TRUE(o.shape.is_circle()) << o.source;
+  EXPECT_EQ(o.shape.kind(), ShapeKind::kCircle) << o.source;
   EXPECT_NEAR(o.shape.center().x(), x, kTight) << o.source;
   EXPECT_NEAR(o.shape.center().y(), y, kTight) << o.source;
   EXPECT_NEAR(o.shape.radius(), radius, kTight) << o.source;
@@ -63,7 +63,7 @@ void ExpectBox(const Obstacle& o, double x, double y, double sx, double sy,
                double yaw, double height) {
   // A box is a 4-point polygon: its corners are those of the expected
   // centre, sides and yaw.
-  ASSERT_FALSE(o.shape.is_circle()) << o.source;
+  ASSERT_NE(o.shape.kind(), ShapeKind::kCircle) << o.source;
   ASSERT_EQ(o.shape.outline().size(), 4u) << o.source;
   EXPECT_NEAR(o.shape.center().x(), x, kTight) << o.source;
   EXPECT_NEAR(o.shape.center().y(), y, kTight) << o.source;
@@ -173,7 +173,7 @@ TEST(GazeboImport, BarnWorldZeroHasItsCylindersOnTheGrid) {
   ExpectCircle(s.obstacles[0], 5.425, 1.075, 0.075, 1.0);
   int left_wall = 0, right_wall = 0;
   for (const Obstacle& o : s.obstacles) {
-    ASSERT_TRUE(o.shape.is_circle());
+    ASSERT_EQ(o.shape.kind(), ShapeKind::kCircle);
     EXPECT_NEAR(o.shape.radius(), 0.075, kTight);
     // Every cylinder on BARN's 0.15 m lattice.
     const double i = (o.shape.center().x() - 5.5 + 4.425) / 0.15;
@@ -238,7 +238,7 @@ TEST(GazeboImport, CommittedBarnScenariosHaveTheirCylinders) {
     EXPECT_GE(s.barn->reference_length_m, 10.0 - kTight) << file;
     EXPECT_LT(s.barn->reference_length_m, 20.0) << file;
     for (const Obstacle& o : s.obstacles) {
-      EXPECT_TRUE(o.shape.is_circle());
+      EXPECT_EQ(o.shape.kind(), ShapeKind::kCircle);
       EXPECT_NEAR(o.shape.radius(), 0.075, kTight);
       const double column = (o.shape.center().x() - 1.075) / 0.15;
       EXPECT_NEAR(column, std::round(column), 1e-5) << o.source;

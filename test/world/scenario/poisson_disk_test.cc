@@ -18,13 +18,13 @@ using Eigen::Vector2d;
 double EdgeGap(const Obstacle& oa, const Obstacle& ob) {
   const Shape& a = oa.shape;
   const Shape& b = ob.shape;
-  if (a.is_circle() && b.is_circle()) {
+  if (a.kind() == ShapeKind::kCircle && b.kind() == ShapeKind::kCircle) {
     return (a.center() - b.center()).norm() - a.radius() - b.radius();
   }
-  if (a.is_circle()) {
+  if (a.kind() == ShapeKind::kCircle) {
     return PointPolygonDistance(a.center(), b.outline()) - a.radius();
   }
-  if (b.is_circle()) {
+  if (b.kind() == ShapeKind::kCircle) {
     return PointPolygonDistance(b.center(), a.outline()) - b.radius();
   }
   double best = INFINITY;
@@ -48,7 +48,7 @@ PoissonDiskSpec Mixed(double gap, uint64_t seed) {
   tree.weight = 0.8;
   GeneratedClass rock;
   rock.class_id = *FindClassId("rock");
-  rock.shape = ShapeKind::kBox;
+  rock.shape = GeneratedShape::kBox;
   rock.box_side = {0.4, 0.9};
   rock.height = {0.3, 0.7};
   rock.weight = 0.2;

@@ -147,13 +147,13 @@ TEST(World, ObstaclesNearReturnsCurrentGeometry) {
   const World world(s, {5, 2, 0});
   const auto tree = world.ObstaclesNear({3, 3}, 0.5);
   ASSERT_EQ(tree.size(), 1u);
-  EXPECT_TRUE(tree[0].shape.is_circle());
+  EXPECT_EQ(tree[0].shape.kind(), ShapeKind::kCircle);
   EXPECT_NEAR(tree[0].shape.radius(), 0.4, 1e-6);
   // The concave building comes as convex pieces (triangles).
   const auto building = world.ObstaclesNear({7, 7}, 0.1);
   EXPECT_GE(building.size(), 1u);
   for (const ObstaclePiece& piece : building) {
-    EXPECT_FALSE(piece.shape.is_circle());
+    EXPECT_NE(piece.shape.kind(), ShapeKind::kCircle);
     EXPECT_EQ(piece.obstacle, 1);
   }
 }
