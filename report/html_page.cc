@@ -148,6 +148,7 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
+// The i-th planner's bars, in its track colour (common/palette.h).
 std::string PlannerColour(size_t i) {
   return HexColour(TrackRgb(i));
 }

@@ -68,7 +68,7 @@ TEST(Render, MapDrawsEveryShapeKindInItsClassColour) {
   EXPECT_EQ(At(map, MapPixel(s, style, {3.0, 3.0})), ClassBgr("person"));
   // Just outside the circle, and in the polygon's notch: ground.
   EXPECT_NE(At(map, MapPixel(s, style, {4.0, 8.7})), ClassBgr("tree"));
-  EXPECT_NE(At(map, MapPixel(s, style, {7.6, 9.5})), ClassBgr("building"));
+  EXPECT_NE(At(map, MapPixel(s, style, {8.0, 9.0})), ClassBgr("building"));
 }
 
 TEST(Render, PlanningImageSitsBesideTheLabelView) {
