@@ -36,6 +36,7 @@ void BindAll(py::module_& m) {
   BindEnv(m);
   BindOutcomes(m);
   BindStats(m);
+  BindReport(m);
 }
 
 }  // namespace povbench

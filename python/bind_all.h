@@ -10,5 +10,6 @@ void BindAll(pybind11::module_& m);
 void BindEnv(pybind11::module_& m);
 void BindOutcomes(pybind11::module_& m);
 void BindStats(pybind11::module_& m);
+void BindReport(pybind11::module_& m);
 
 }  // namespace povbench
