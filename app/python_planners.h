@@ -8,10 +8,10 @@
 namespace povbench {
 
 // Registers Python planner classes ("module:Class") through the Python
-// bridge (planners/registry/python_bridge_abi.h), loaded from beside the povbench binary (or
-// $POVBENCH_PYTHON_BRIDGE) on first use only. Throws InputError naming the
-// spec: no bridge built, a module that does not import, a class that is no
-// povbench.Planner, a type already registered.
+// bridge (planners/registry/python_bridge_abi.h), loaded from beside the
+// povbench binary (or $POVBENCH_PYTHON_BRIDGE) on first use only. Throws
+// InputError naming the spec: no bridge built, a module that does not import, a
+// class that is no povbench.Planner, a type already registered.
 void AddPythonPlanners(const std::vector<std::string>& specs,
                        PlannerRegistry* registry);
 

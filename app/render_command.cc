@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -14,6 +15,7 @@
 #include "app/python_planners.h"
 #include "common/input_error.h"
 #include "engine/prepared_scenario.h"
+#include "engine/report_replay.h"
 #include "render/label_image.h"
 #include "render/map_render.h"
 #include "render/planning_render.h"
@@ -79,69 +81,26 @@ struct Replay {
   int tick_drawn = -1;                    // Which tick tick_image is.
 };
 
+// Draws the episodes of one pair of a report, run again (ReportReplay).
 class Renderer {
  public:
   Renderer(const CliArgs& args, const std::string& report_file)
       : report_file_(report_file),
         registry_(
-            RegistryWithPlugins(args, {}, PythonSpecsOfReport(report_file))) {
-    report_ = ReadReport(report_file);
-    suite_ = SuiteFromReport(report_.context, report_file, registry_);
-  }
+            RegistryWithPlugins(args, {}, PythonSpecsOfReport(report_file))) {}
 
   // Prepares the scenario of `ref` and checks the pair exists.
   void Select(const EpisodeRef& ref) {
     ref_ = ref;
-    const SuiteScenario* found = nullptr;
-    for (const SuiteScenario& s : suite_.scenarios) {
-      if (s.document.value("name", "") == ref.scenario) {
-        found = &s;
-      }
-    }
-    if (found == nullptr) {
-      throw InputError(report_file_, "--episode",
-                       "the report has no scenario \"" + ref.scenario + "\"");
-    }
-    prepared_ = PrepareScenario(*found, suite_.seed);
-    pair_ = -1;
-    for (size_t i = 0; i < prepared_.pairs.size(); ++i) {
-      if (prepared_.pairs[i].index == ref.pair) {
-        pair_ = static_cast<int>(i);
-      }
-    }
-    if (pair_ < 0) {
-      throw InputError(report_file_, "--episode",
-                       "scenario " + ref.scenario + " has no pair " +
-                           std::to_string(ref.pair));
-    }
-    const int repeats = prepared_.scenario.episodes.repeats;
-    if (ref.repeat < 0 || ref.repeat >= repeats) {
-      throw InputError(report_file_, "--repeat",
-                       "scenario " + ref.scenario + " runs repeats 0.." +
-                           std::to_string(repeats - 1) + ", not " +
-                           std::to_string(ref.repeat));
-    }
+    replay_.emplace(ReadReport(report_file_), report_file_, registry_,
+                    ref.scenario, ref.pair, ref.repeat);
   }
 
   std::vector<const PlannerVariant*> Planners(const CliArgs& args) const {
-    std::vector<std::string> names;
-    if (!ref_.planner.empty()) {
-      names.push_back(ref_.planner);
-    } else {
-      names = args.List("planners");
-    }
-    std::vector<const PlannerVariant*> out;
-    for (const PlannerVariant& v : suite_.planners) {
-      if (names.empty() ||
-          std::find(names.begin(), names.end(), v.name) != names.end()) {
-        out.push_back(&v);
-      }
-    }
-    if (out.empty() || (!names.empty() && out.size() != names.size())) {
-      throw InputError(report_file_, "--planners",
-                       "the report has no planner variant of those names");
-    }
-    return out;
+    return replay_->Variants(ref_.planner.empty()
+                                 ? args.List("planners")
+                                 : std::vector<std::string>{ref_.planner},
+                             "--planners");
   }
 
   // Runs the episode of `variant` again; records the ticks' planning
@@ -150,42 +109,18 @@ class Renderer {
              int wanted) const {
     Replay replay;
     replay.planner = variant.name;
-    EpisodeSetup setup =
-        MakeEpisodeSetup(suite_, prepared_, pair_, ref_.repeat, variant);
-    setup.record_trajectory = true;
-    auto planner = variant.info->create(variant.values,
-                                        MakePlannerContext(prepared_.scenario));
     TickCallback on_tick;
     if (record_ticks || wanted >= 0) {
       on_tick = [&](const TickView& t) {
         // Every tick up to the wanted one is drawn, so that an episode
         // that ends before it leaves its last tick (not its first).
         const bool keep = record_ticks || (wanted >= 0 && t.tick <= wanted);
-        if (!keep) {
-          return;
-        }
-        cv::Mat image = RenderPlanningImage(
-            t.frame ? t.frame->labels : cv::Mat(), *t.observation, *t.trace);
-        // Top left of the camera's label view (the legend is below).
-        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, 22},
-                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3,
-                    cv::LINE_AA);
-        cv::putText(image, variant.name + "  t = " + Seconds(t.time), {8, 22},
-                    cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
-                    cv::LINE_AA);
-        if (t.tick <= wanted || wanted < 0) {
-          replay.tick_image = image;  // The wanted tick, or the last before.
-          replay.tick_drawn = t.tick;
-        }
-        if (record_ticks) {
-          cv::Mat small;
-          cv::resize(image, small, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
-          replay.ticks.emplace_back();
-          cv::imencode(".jpg", small, replay.ticks.back());
+        if (keep) {
+          Draw(variant.name, t, record_ticks, wanted, &replay);
         }
       };
     }
-    replay.result = RunEpisode(setup, *planner, on_tick);
+    replay.result = replay_->Run(variant, on_tick);
     WarnIfDifferent(replay.result);
     return replay;
   }
@@ -213,11 +148,12 @@ class Renderer {
                                    : std::string()) +
                   "  (t <= " + Seconds(std::min(until_s, LastTime(replays))) +
                   ")";
-    const EpisodePair& p = prepared_.pairs[pair_];
-    return RenderMap(prepared_.scenario, p.start, p.goal, tracks, style);
+    const EpisodePair& p = replay_->pair();
+    return RenderMap(replay_->prepared().scenario, p.start, p.goal, tracks,
+                     style);
   }
 
-  const PreparedScenario& prepared() const { return prepared_; }
+  const PreparedScenario& prepared() const { return replay_->prepared(); }
 
  private:
   static double LastTime(const std::vector<Replay>& replays) {
@@ -234,27 +170,47 @@ class Renderer {
     return text;
   }
 
+  // The planning image of tick `t`, titled, as tick_image (the wanted tick
+  // or the last before it) and, when recording, in the list of ticks.
+  static void Draw(const std::string& name, const TickView& t,
+                   bool record_ticks, int wanted, Replay* replay) {
+    cv::Mat image = RenderPlanningImage(t.frame ? t.frame->labels : cv::Mat(),
+                                        *t.observation, *t.trace);
+    // Top left of the camera's label view (the legend is below).
+    cv::putText(image, name + "  t = " + Seconds(t.time), {8, 22},
+                cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3,
+                cv::LINE_AA);
+    cv::putText(image, name + "  t = " + Seconds(t.time), {8, 22},
+                cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
+                cv::LINE_AA);
+    if (t.tick <= wanted || wanted < 0) {
+      replay->tick_image = image;
+      replay->tick_drawn = t.tick;
+    }
+    if (record_ticks) {
+      cv::Mat small;
+      cv::resize(image, small, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+      replay->ticks.emplace_back();
+      cv::imencode(".jpg", small, replay->ticks.back());
+    }
+  }
+
   void WarnIfDifferent(const EpisodeResult& replayed) const {
-    for (const EpisodeResult& e : report_.episodes) {
-      if (e.scenario == replayed.scenario && e.pair == replayed.pair &&
-          e.planner == replayed.planner && e.outcome != replayed.outcome) {
-        std::fprintf(
-            stderr,
-            "povbench: warning: %s:%d:%s replays as %s, the report says %s "
-            "(was it made by another version?)\n",
-            e.scenario.c_str(), e.pair, e.planner.c_str(),
-            OutcomeName(replayed.outcome), OutcomeName(e.outcome));
-      }
+    const auto recorded = replay_->RecordedOutcome(replayed.planner);
+    if (recorded && *recorded != replayed.outcome) {
+      std::fprintf(stderr,
+                   "povbench: warning: %s:%d:%s replays as %s, the report "
+                   "says %s (was it made by another version?)\n",
+                   replayed.scenario.c_str(), replayed.pair,
+                   replayed.planner.c_str(), OutcomeName(replayed.outcome),
+                   OutcomeName(*recorded));
     }
   }
 
   std::string report_file_;
   PlannerRegistry registry_;
-  Report report_;
-  Suite suite_;
   EpisodeRef ref_;
-  PreparedScenario prepared_;
-  int pair_ = 0;
+  std::optional<ReportReplay> replay_;
 };
 
 void Write(const std::string& path, const cv::Mat& image) {

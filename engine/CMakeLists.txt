@@ -12,6 +12,7 @@ add_library(povbench_engine
   perturbation.cc
   prepared_scenario.cc
   provenance.cc
+  report_replay.cc
   runner.cc
   scenario_geometry.cc
   suite.cc

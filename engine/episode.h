@@ -62,12 +62,6 @@ struct TickView {
 };
 using TickCallback = std::function<void(const TickView&)>;
 
-// Runs one episode: a fresh world at the pair's start; at the control rate,
-// the camera (only what the planner needs), the segmentation model, the
-// navigability mask, the goal through odometry, and the planner's action,
-// checked (finite, within limits) and applied at the physics rate; ends on
-// success, collision, timeout, stuck or planner_error. Compute time is
-// measured around the planner call alone.
 // The result of an episode before it starts: its key and reference length.
 EpisodeResult UnstartedEpisode(const EpisodeSetup& setup);
 
@@ -75,6 +69,13 @@ EpisodeResult UnstartedEpisode(const EpisodeSetup& setup);
 std::string CallLimitReason(const WallLimits& limits, double took_s);
 std::string EpisodeLimitReason(const WallLimits& limits);
 
+// Runs one episode: a fresh world at the pair's start; at the control rate,
+// the camera (only what the planner needs), the segmentation model, the
+// navigability mask, the goal through odometry, and the planner's action,
+// checked (finite, within limits) and applied at the physics rate; ends on
+// success, collision, timeout, stuck, planner_error or planner_timeout
+// (report/outcome.h lists them). Compute time is measured around the
+// planner call alone.
 EpisodeResult RunEpisode(const EpisodeSetup& setup, Planner& planner,
                          const TickCallback& on_tick = nullptr);
 

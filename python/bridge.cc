@@ -1,11 +1,11 @@
-// The Python bridge of the CLI (planners/registry/python_bridge_abi.h): an embedded
-// interpreter with the povbench module built in, loaded only for
+// The Python bridge of the CLI (planners/registry/python_bridge_abi.h): an
+// embedded interpreter with the povbench module built in, loaded only for
 // `--python module:Class` or a suite entry {"python": "module:Class"}.
 #include <filesystem>
 
 #include "common/input_error.h"
-#include "python/bind_all.h"
 #include "planners/registry/python_bridge_abi.h"
+#include "python/bind_all.h"
 #include "python/python_planner.h"
 #include <dlfcn.h>
 #include <pybind11/embed.h>

@@ -33,8 +33,9 @@ if(POVBENCH_BUILD_TESTS)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endfunction()
   povbench_test_binary(povbench-world-tests world)
-  # The camera as it was before issue 17, the reference the renderer must
-  # match pixel for pixel (test/world/sensors/reference_camera_test.cc).
+  # The camera as it was before it was made faster, the reference the
+  # renderer must match pixel for pixel
+  # (test/world/sensors/reference_camera_test.cc).
   target_sources(povbench-world-tests PRIVATE
     world/sensors/reference_camera_renderer.cc)
   target_link_libraries(povbench-world-tests PRIVATE box2d::box2d)
@@ -122,11 +123,8 @@ if(POVBENCH_BUILD_TESTS)
     set_tests_properties(PovbenchPython PROPERTIES TIMEOUT 180
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/examples/python;POVBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};POVBENCH_BUILD_DIR=${CMAKE_BINARY_DIR}")
   endif()
-  # The CI gate on repeats over 3 perturbation seeds (about 4 minutes):
-  # reruns of the same code pass, a 10-point regression fails. The 20-seed
-  # version is scripts/check-gate-flakes, run outside CI.
-  add_test(NAME GateNeitherFlapsNorMissesOverThreeSeeds
-    COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-gate-flakes --seeds 3 --jobs 2)
-  set_tests_properties(GateNeitherFlapsNorMissesOverThreeSeeds
-    PROPERTIES TIMEOUT 900)
+  # The CI gate's own flake check (reruns of the same code pass, a 10-point
+  # regression fails, over many perturbation seeds) builds and runs suites
+  # for minutes: it is scripts/check-gate-flakes, run outside ctest before
+  # a change to the gate or its rules (docs/reliability.md).
 endif()

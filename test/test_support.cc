@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
+
 #include "engine/episode.h"
 #include "planners/registry/registry.h"
 #include "world/sim/shortest_path.h"
@@ -58,9 +60,32 @@ std::string SourcePath(const std::string& relative) {
   return std::string(POVBENCH_SOURCE_DIR) + "/" + relative;
 }
 
+namespace {
+
+// This test process's own directory under the system's temporary one:
+// every TempDir lies in it, and it goes when the tests end.
+std::filesystem::path ProcessTempRoot() {
+  return std::filesystem::temp_directory_path() /
+         ("povbench-test-" + std::to_string(::getpid()));
+}
+
+// Removes ProcessTempRoot() after the last test (gtest's global
+// environments tear down once, after every test has run).
+class RemoveTempRoot : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(ProcessTempRoot(), ignored);
+  }
+};
+
+[[maybe_unused]] ::testing::Environment* const kRemoveTempRoot =
+    ::testing::AddGlobalTestEnvironment(new RemoveTempRoot);
+
+}  // namespace
+
 std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("povbench-test-" + name + "-" + std::to_string(::getpid()));
+  const auto dir = ProcessTempRoot() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -39,7 +39,9 @@ struct CommandResult {
 };
 CommandResult RunPovbench(const std::string& arguments);
 
-// A fresh directory under the system temporary directory.
+// A fresh, empty directory for a test, in this test process's own
+// directory under the system's temporary one, which is removed when the
+// tests end (passed or not); `name` keeps tests apart.
 std::string TempDir(const std::string& name);
 
 // A report's episodes without what depends on the machine (compute times):

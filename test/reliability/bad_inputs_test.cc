@@ -1,4 +1,4 @@
-// Every bad input of issue 18's list: exit status 2 and one line of
+// Bad inputs (docs/reliability.md): exit status 2 and one line of
 // bounded length naming the file, the place and the problem, before any
 // work where it can be known before, and nothing finished lost.
 #include <cstdlib>

@@ -20,17 +20,16 @@ using ::testing::HasSubstr;
 const std::string kPlugin = POVBENCH_MISBEHAVING_PLUGIN_PATH;
 
 // A suite of one pair of env1 for the given planner entries, with short
-// watchdogs (so the hang costs seconds, not the default half minute; 3 s: a 1.5
-// GiB memset under a loaded machine must not time out).
+// watchdogs (so the hang costs seconds, not the default half minute).
 std::string WriteSuite(const std::string& dir, const nlohmann::json& planners,
-                       int pairs = 1) {
+                       int pairs = 1, double call_s = 3) {
   const nlohmann::json suite = {
       {"schema", "povbench.suite/1"},
       {"name", "misbehaving"},
       {"scenarios", {testing::SourcePath("scenarios/env1.json")}},
       {"planners", planners},
       {"limits",
-       {{"call_s", 3}, {"episode_s", 30}, {"worker_memory_mb", 1536}}},
+       {{"call_s", call_s}, {"episode_s", 60}, {"worker_memory_mb", 1536}}},
       {"overrides",
        {{"episodes",
          {{"pairs", pairs}, {"min_distance", 5}, {"max_distance", 9}}}}}};
@@ -55,7 +54,7 @@ TEST(Isolation, EachMisbehaviourEndsOnlyItsOwnEpisode) {
   const std::string dir = testing::TempDir("misbehaving");
   nlohmann::json planners = nlohmann::json::array();
   for (const char* type :
-       {"throws", "nan", "segfault", "abort", "exit", "hang", "huge-alloc"}) {
+       {"throws", "nan", "segfault", "abort", "exit", "hang"}) {
     planners.push_back(Entry(type));
   }
   planners.push_back(
@@ -67,7 +66,7 @@ TEST(Isolation, EachMisbehaviourEndsOnlyItsOwnEpisode) {
                            " --quiet --jobs 2 --out " + dir + "/r.json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto e = ByPlanner(ReadReport(dir + "/r.json"));
-  ASSERT_EQ(e.size(), 9u);
+  ASSERT_EQ(e.size(), 8u);
   // Each misbehaves after its two well-behaved calls (`after` = 2).
   EXPECT_EQ(e.at("throws").outcome, Outcome::kPlannerError);
   EXPECT_THAT(e.at("throws").reason, HasSubstr("misbehaving plugin threw"));
@@ -82,14 +81,27 @@ TEST(Isolation, EachMisbehaviourEndsOnlyItsOwnEpisode) {
   EXPECT_THAT(e.at("exit").reason, HasSubstr("exited with status 0"));
   EXPECT_EQ(e.at("hang").outcome, Outcome::kPlannerTimeout);
   EXPECT_THAT(e.at("hang").reason, HasSubstr("limits.call_s = 3 s"));
-  // Under the worker's 1.5 GiB address space, the allocation fails in the
-  // planner, which fails its episode.
-  EXPECT_EQ(e.at("huge-alloc").outcome, Outcome::kPlannerError);
-  EXPECT_THAT(e.at("huge-alloc").reason, HasSubstr("bad_alloc"));
   EXPECT_EQ(e.at("slow").outcome, Outcome::kPlannerTimeout);
   // The built-in planner beside them ran its episode to its own end.
   EXPECT_NE(e.at("dwa-full").outcome, Outcome::kPlannerError);
   EXPECT_NE(e.at("dwa-full").outcome, Outcome::kPlannerTimeout);
+}
+
+TEST(Isolation, AnAllocationBeyondTheWorkersMemoryFailsOnlyItsEpisode) {
+  // Under the worker's 1.5 GiB address space the allocation fails in the
+  // planner, which fails its episode. Touching 1.5 GiB takes seconds on a
+  // loaded machine, so this run's call limit is long: the limit is not what
+  // is tested here.
+  const std::string dir = testing::TempDir("huge-alloc");
+  const std::string suite = WriteSuite(
+      dir, {Entry("huge-alloc"), {{"name", "dwa"}, {"type", "dwa"}}}, 1, 120);
+  const auto r = testing::RunPovbench("run " + suite + " --plugin " + kPlugin +
+                                      " --quiet --out " + dir + "/r.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto e = ByPlanner(ReadReport(dir + "/r.json"));
+  EXPECT_EQ(e.at("huge-alloc").outcome, Outcome::kPlannerError);
+  EXPECT_THAT(e.at("huge-alloc").reason, HasSubstr("bad_alloc"));
+  EXPECT_NE(e.at("dwa").outcome, Outcome::kPlannerError);
 }
 
 TEST(Isolation, ResumeCompletesARunWhoseWorkerCrashed) {

@@ -1,5 +1,5 @@
 // i-DWA's and the full-knowledge DWA's decisions on recorded frames must
-// stay exactly what they were before they were made faster (issue 17):
+// stay exactly what they were before they were made faster:
 // test/planners/dwa/recorded_decisions.txt was written by the DWA code of that
 // time (POVBENCH_RECORD_DECISIONS=1 rewrites it; only do that on purpose). For
 // each frame and starting velocity it holds the action and a digest of

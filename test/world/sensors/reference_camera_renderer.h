@@ -12,7 +12,7 @@
 
 namespace povbench {
 
-// The ray-cast camera as it was before it was made faster (issue 17),
+// The ray-cast camera as it was before it was made faster,
 // kept verbatim as the reference the renderer must match pixel for pixel
 // (reference_camera_test.cc). Test-only: nothing in the product uses it.
 //
