@@ -40,7 +40,7 @@ const CommandSpec& TableCommandSpec() {
   static const CommandSpec spec{
       .name = "table",
       .usage = {"table R.json... [--format md|csv|latex] [--layout "
-                "long|wide] [--compute wall|cpu|both] [--labels A,B]"},
+                "long|wide] [--compute cpu|wall|both] [--labels A,B]"},
       .summary =
           "comparison tables of one report, or of several side by "
           "side, with the paired tests",
@@ -57,11 +57,11 @@ const CommandSpec& TableCommandSpec() {
            .default_value = "long",
            .help = "a row per (scenario, planner), or a column per planner"},
           {.name = "compute",
-           .value_name = "wall|cpu|both",
-           .default_value = "wall",
-           .help = "the compute column's clock: wall time per action, the "
-                   "planner call's thread CPU time (what the gate compares), "
-                   "or both"},
+           .value_name = "cpu|wall|both",
+           .default_value = "cpu",
+           .help = "the compute column's clock: the planner call's thread "
+                   "CPU time per action (what the gate compares; a shared "
+                   "machine does not inflate it), wall time, or both"},
           {.name = "labels",
            .value_name = "A,B",
            .default_text = "the reports' file names",

@@ -152,6 +152,15 @@ std::vector<LongColumn> LongColumns(const Report& report,
   return columns;
 }
 
+// "p50 / p95", or "-" (and nothing to mark best) when the report holds no
+// time in that clock.
+ColumnValue ComputeValue(double p50, double p95, int samples) {
+  if (samples == 0) {
+    return {{"-"}, std::nullopt};
+  }
+  return {{Fixed(p50, 3) + " / " + Fixed(p95, 3)}, p50};
+}
+
 ColumnValue ValueOf(const LongColumn& column, const SummaryRow& s) {
   switch (column.kind) {
     case LongColumn::Kind::kMetric: {
@@ -163,12 +172,11 @@ ColumnValue ValueOf(const LongColumn& column, const SummaryRow& s) {
       return v;
     }
     case LongColumn::Kind::kComputeWall:
-      return {{Fixed(s.compute_p50_ms, 3) + " / " + Fixed(s.compute_p95_ms, 3)},
-              s.compute_p50_ms};
+      return ComputeValue(s.compute_p50_ms, s.compute_p95_ms,
+                          s.compute_samples);
     case LongColumn::Kind::kComputeCpu:
-      return {{Fixed(s.compute_cpu_p50_ms, 3) + " / " +
-               Fixed(s.compute_cpu_p95_ms, 3)},
-              s.compute_cpu_p50_ms};
+      return ComputeValue(s.compute_cpu_p50_ms, s.compute_cpu_p95_ms,
+                          s.compute_cpu_samples);
     case LongColumn::Kind::kOutcome: {
       const int n = OutcomeCount(s, column.outcome);
       return {{std::to_string(n)}, static_cast<double>(n)};

@@ -46,6 +46,10 @@ struct SummaryRow {
   // not grow when the machine is busy with other work, so CI gates on it.
   double compute_cpu_p50_ms = 0.0;
   double compute_cpu_p95_ms = 0.0;
+  // Actions timed in each clock: 0 for reports of before a clock was
+  // recorded, whose tables show "-" rather than 0.
+  int compute_samples = 0;
+  int compute_cpu_samples = 0;
 
   // The metric of summary key `key`, or 0 when absent.
   double Metric(std::string_view key) const;

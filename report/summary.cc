@@ -77,6 +77,8 @@ void PoolCompute(const std::vector<const EpisodeResult*>& episodes,
   row->compute_p95_ms = pooled.Quantile(0.95);
   row->compute_cpu_p50_ms = pooled_cpu.Quantile(0.5);
   row->compute_cpu_p95_ms = pooled_cpu.Quantile(0.95);
+  row->compute_samples = pooled.count();
+  row->compute_cpu_samples = pooled_cpu.count();
 }
 
 // `interval` widened, if need be, to hold `estimate`.

@@ -12,15 +12,16 @@ namespace povbench {
 // planner, success rate and SPL per scenario in columns (for ablations and
 // sweeps with many variants).
 enum class TableLayout { kLong, kWide };
-// The compute column: per action, in wall time (what a robot waits for),
-// in the planner call's thread CPU time (what the gate compares, as a busy
-// machine does not inflate it), or both.
+// The compute column: per action, in the planner call's thread CPU time
+// (the default: what the gate compares, and what a shared machine does not
+// inflate, so a table pasted into a paper does not publish the load), in
+// wall time (what a robot waits for), or both.
 enum class ComputeColumns { kWall, kCpu, kBoth };
 
 // The comparison tables of a report (docs/formats.md): per scenario
 // and planner, n, success rate with its Wilson 95 % interval, SPL, path
 // length over the pairs every planner completed, time to goal, collisions,
-// compute p50 / p95 per action (wall, CPU or both), the optional metrics,
+// compute p50 / p95 per action (CPU, wall or both), the optional metrics,
 // and the count of every outcome; the best value of each column within a
 // scenario marked (bold in Markdown, LaTeX and HTML, a `best` column in
 // CSV); then the paired tests (McNemar exact on success, Wilcoxon
@@ -28,7 +29,7 @@ enum class ComputeColumns { kWall, kCpu, kBoth };
 // report/comparison_tables.h and written by report/table_writer.h.
 std::string FormatTables(const Report& report, TableFormat format,
                          TableLayout layout = TableLayout::kLong,
-                         ComputeColumns compute = ComputeColumns::kWall);
+                         ComputeColumns compute = ComputeColumns::kCpu);
 
 // Several reports side by side: their episodes in one report, a planner
 // that appears in more than one named `planner@label`.

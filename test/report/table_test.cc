@@ -28,13 +28,24 @@ TEST(Table, HandMadeReportMatchesTheGoldenFiles) {
        {std::pair{TableFormat::kMarkdown, "hand_report.golden.md"},
         std::pair{TableFormat::kCsv, "hand_report.golden.csv"},
         std::pair{TableFormat::kLatex, "hand_report.golden.tex"}}) {
-    EXPECT_EQ(FormatTables(report, format), Read(kData + golden)) << golden;
+    // Wall time: the hand-made report has no CPU histograms.
+    EXPECT_EQ(
+        FormatTables(report, format, TableLayout::kLong, ComputeColumns::kWall),
+        Read(kData + golden))
+        << golden;
   }
 }
 
 TEST(Table, TheComputeColumnSaysItsClockAndBothCanBeShown) {
   const Report report = ReadReport(kData + "hand_report.json");
-  const std::string wall = FormatTables(report, TableFormat::kCsv);
+  // CPU time by default; this report is of before CPU histograms, so its
+  // CPU column says "-", not 0.
+  const std::string cpu_default = FormatTables(report, TableFormat::kCsv);
+  EXPECT_NE(cpu_default.find("Compute CPU p50/p95 ms"), std::string::npos);
+  EXPECT_EQ(cpu_default.find("Compute wall"), std::string::npos);
+  EXPECT_NE(cpu_default.find(",1,-,3,1,"), std::string::npos) << cpu_default;
+  const std::string wall = FormatTables(
+      report, TableFormat::kCsv, TableLayout::kLong, ComputeColumns::kWall);
   EXPECT_NE(wall.find("Compute wall p50/p95 ms"), std::string::npos);
   EXPECT_EQ(wall.find("Compute CPU"), std::string::npos);
   const std::string both = FormatTables(
@@ -54,7 +65,8 @@ TEST(Table, EveryOutcomeHasAColumnAndUnknownOnesFollowByName) {
             std::string::npos);
   report.summary[1].outcomes.emplace_back("planner_timeout", 2);
   report.summary[0].outcomes.emplace_back("future_outcome", 1);
-  const std::string csv = FormatTables(report, TableFormat::kCsv);
+  const std::string csv = FormatTables(
+      report, TableFormat::kCsv, TableLayout::kLong, ComputeColumns::kWall);
   EXPECT_NE(csv.find("Reached,Collided,Stuck,Timed out,Planner error,"
                      "Planner timeout,future outcome,best"),
             std::string::npos)
