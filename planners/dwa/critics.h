@@ -1,57 +1,46 @@
 #pragma once
 
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "planners/motion/arc.h"
+#include "planners/motion/trajectory_critic.h"
 
 namespace povbench::dwa {
 
-// Trajectory critics in the style of Nav2's DWB: each scores one candidate
-// trajectory and returns a raw value (larger is better); how a planner
-// combines the values (DWA: each over its sum across the admissible
-// candidates, weighted by the critic's scale) is the planner's own.
+struct DwaConfig;  // dwa_core.h
 
-// What a decision gives every critic alike, in the body frame. Critics to
-// come (path alignment, path distance, for a move_base-like planner) will
-// read a global path here; nothing fills it yet.
+// The DWA planners' trajectory critics (the interface: planners/motion/
+// trajectory_critic.h). Each scores an arc with a raw value, larger is
+// better; the DWA core divides each critic's values by their sum over the
+// admissible arcs and weights them by the critic's scale (dwa_core.h).
+
+// A DWA candidate's poses are its arc's at t = k sim_dt, k = 1..steps, in
+// the body frame, and its clearance the roll-out's (capped).
+
+// What a DWA decision gives its critics, in the body frame.
 struct CriticContext {
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // m
   double v_max = 0.0;                              // m/s, the robot's
-  const std::vector<Eigen::Vector2d>* path = nullptr;
 };
 
-// One candidate: the command held for the roll-out and what it sweeps.
-struct Trajectory {
-  double v = 0.0;      // m/s
-  double omega = 0.0;  // rad/s
-  // The arc's poses at t = k sim_dt, k = 1..steps (never empty).
-  const std::vector<motion::FootprintPose>* poses = nullptr;
-  double clearance = 0.0;  // m, least along the arc (capped)
-};
+using Trajectory = motion::Trajectory;
+using DwaCritic = motion::TrajectoryCritic<CriticContext>;
+using DwaCritics = std::vector<std::unique_ptr<DwaCritic>>;
+using DwaCriticRow = motion::CriticRow<DwaConfig, DwaCritic>;
 
-using CriticFn = double (*)(const Trajectory&, const CriticContext&);
-
-// A critic chosen by a planner: its name, its scale (weight) and scorer.
-struct Critic {
-  std::string name;
-  double scale = 1.0;
-  CriticFn score = nullptr;
-};
-
-// 1 - |e| / pi for the bearing error e of the goal from the arc's last
-// pose: 1 facing the goal, 0 facing away.
-double HeadingCritic(const Trajectory& t, const CriticContext& context);
-// The clearance along the arc, m.
-double ClearanceCritic(const Trajectory& t, const CriticContext& context);
-// v / v_max (0 when v_max is 0).
-double VelocityCritic(const Trajectory& t, const CriticContext& context);
-
-// The critics' names, in the order of their declaration.
+// The DWA's critics, the one list of them (critics.cc): the `critics`
+// parameter chooses among their names, each weighted by its
+// <name>_weight.
+//   heading: 1 - |e| / pi for the bearing error e of the goal from the
+//     arc's last pose (1 facing the goal, 0 facing away);
+//   clearance: the clearance along the arc, m;
+//   velocity: v / v_max (0 when v_max is 0).
+std::span<const DwaCriticRow> CriticTable();
+// Their names, in the table's order.
 const std::vector<std::string>& CriticNames();
-// The scorer of the critic `name`, or nullptr when none has that name.
-CriticFn FindCritic(const std::string& name);
 
 }  // namespace povbench::dwa

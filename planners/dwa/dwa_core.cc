@@ -78,7 +78,7 @@ Candidate RollOut(const DwaConfig& config, const RobotSpec& robot, double dt,
 
 // Scores the admissible candidates: each critic's value over its sum across
 // them, weighted by its scale, summed in the critics' order; sets best.
-void Score(const std::vector<Critic>& critics, DwaDecision* decision) {
+void Score(const DwaCritics& critics, DwaDecision* decision) {
   const size_t n = critics.size();
   std::vector<double> sums(n, 0.0);
   for (size_t i = 0; i < decision->candidates.size(); ++i) {
@@ -100,7 +100,7 @@ void Score(const std::vector<Critic>& critics, DwaDecision* decision) {
     // arithmetic of the fixed three-term objective this replaced.
     double score = 0.0;
     for (size_t k = 0; k < n; ++k) {
-      const double term = critics[k].scale * part(values[k], sums[k]);
+      const double term = critics[k]->scale() * part(values[k], sums[k]);
       score = k == 0 ? term : score + term;
     }
     c.score = score;
@@ -109,21 +109,6 @@ void Score(const std::vector<Critic>& critics, DwaDecision* decision) {
       decision->best = static_cast<int>(i);
     }
   }
-}
-
-// The weight of each critic in DwaConfig: <name>_weight, the parameter
-// names suites already use.
-double DwaConfig::*WeightOf(const std::string& critic) {
-  if (critic == "heading") {
-    return &DwaConfig::heading_weight;
-  }
-  if (critic == "clearance") {
-    return &DwaConfig::clearance_weight;
-  }
-  if (critic == "velocity") {
-    return &DwaConfig::velocity_weight;
-  }
-  return nullptr;
 }
 
 // No admissible arc: turn in place towards the side whose rotation keeps
@@ -145,21 +130,9 @@ Action TurnInPlace(const DwaConfig& config, const RobotSpec& robot,
 
 }  // namespace
 
-std::vector<Critic> MakeCritics(const DwaConfig& config) {
-  std::vector<Critic> out;
-  for (const std::string& name : SplitList(config.critics)) {
-    const CriticFn score = FindCritic(name);
-    if (score == nullptr || WeightOf(name) == nullptr) {
-      std::string known;
-      for (const std::string& n : CriticNames()) {
-        known += (known.empty() ? "" : ", ") + n;
-      }
-      throw ParamError(
-          "critics", "unknown critic \"" + name + "\" (known: " + known + ")");
-    }
-    out.push_back({name, config.*WeightOf(name), score});
-  }
-  return out;
+DwaCritics MakeCritics(const DwaConfig& config) {
+  return motion::MakeCritics(CriticTable(), SplitList(config.critics), config,
+                             "critics");
 }
 
 double DwaDecision::CriticValue(size_t i, const std::string& name) const {
@@ -171,25 +144,18 @@ double DwaDecision::CriticValue(size_t i, const std::string& name) const {
   throw std::out_of_range("no critic " + name);
 }
 
-DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
-                   const RobotSpec& robot, double v, double omega, double dt,
-                   const Vector2d& goal, double goal_tolerance,
-                   const ObstacleField& field) {
-  DwaDecision decision;
-  if (goal.norm() <= goal_tolerance) {
-    decision.mode = "at_goal";
-    return decision;
-  }
-  for (const Critic& c : critics) {
-    decision.critic_names.push_back(c.name);
-  }
-  const double hx = 0.5 * robot.footprint.x() + config.margin;
-  const double hy = 0.5 * robot.footprint.y() + config.margin;
-  const Window window = DynamicWindow(v, omega, robot, dt, config.v_min);
+namespace {
+
+// The window's (v, omega) samples rolled out, each scored by every critic
+// in order (a negative value rejects the candidate, unless its collision
+// already has), into *decision.
+void RollOutAll(const DwaConfig& config, const DwaCritics& critics,
+                const RobotSpec& robot, double dt, const Window& window,
+                double hx, double hy, const ObstacleField& field,
+                DwaDecision* decision) {
   const int steps = std::max(
       1, static_cast<int>(std::lround(config.sim_time / config.sim_dt)));
   std::vector<FootprintPose> poses(steps);
-  const CriticContext context{goal, robot.v_max, nullptr};
   const std::vector<double> omegas =
       Samples(window.omega_lo, window.omega_hi, config.omega_samples);
   // The headings along each omega's arcs, shared by every v sample.
@@ -203,17 +169,44 @@ DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
   for (double cv : Samples(window.v_lo, window.v_hi, config.v_samples)) {
     for (size_t iw = 0; iw < omegas.size(); ++iw) {
       const double cw = omegas[iw];
-      const Candidate c = RollOut(config, robot, dt, cv, cw, &turns[iw * steps],
-                                  hx, hy, field, &poses);
-      decision.rejected_collision += c.rejection == Rejection::kCollision;
+      Candidate c = RollOut(config, robot, dt, cv, cw, &turns[iw * steps], hx,
+                            hy, field, &poses);
+      decision->rejected_collision += c.rejection == Rejection::kCollision;
       const Trajectory t{cv, cw, &poses, c.clearance};
-      for (const Critic& critic : critics) {
-        decision.critic_values.push_back(critic.score(t, context));
+      for (const std::unique_ptr<DwaCritic>& critic : critics) {
+        const double value = critic->Score(t);
+        decision->critic_values.push_back(value);
+        if (value < 0.0 && c.rejection == Rejection::kNone) {
+          c.rejection = Rejection::kCritic;
+          ++decision->rejected_critic;
+        }
       }
-      decision.candidates.push_back(c);
+      decision->candidates.push_back(c);
     }
   }
-  Score(critics, &decision);
+}
+
+}  // namespace
+
+DwaDecision Decide(const DwaConfig& config, DwaCritics* critics,
+                   const RobotSpec& robot, double v, double omega, double dt,
+                   const Vector2d& goal, double goal_tolerance,
+                   const ObstacleField& field) {
+  DwaDecision decision;
+  if (goal.norm() <= goal_tolerance) {
+    decision.mode = "at_goal";
+    return decision;
+  }
+  const CriticContext context{goal, robot.v_max};
+  for (const std::unique_ptr<DwaCritic>& critic : *critics) {
+    decision.critic_names.push_back(critic->name());
+    critic->Prepare(context);
+  }
+  const double hx = 0.5 * robot.footprint.x() + config.margin;
+  const double hy = 0.5 * robot.footprint.y() + config.margin;
+  const Window window = DynamicWindow(v, omega, robot, dt, config.v_min);
+  RollOutAll(config, *critics, robot, dt, window, hx, hy, field, &decision);
+  Score(*critics, &decision);
   if (decision.best >= 0) {
     const Candidate& c = decision.candidates[decision.best];
     decision.action = {c.v, c.omega};
@@ -228,8 +221,9 @@ DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
 DwaDecision Decide(const DwaConfig& config, const RobotSpec& robot, double v,
                    double omega, double dt, const Vector2d& goal,
                    double goal_tolerance, const ObstacleField& field) {
-  return Decide(config, MakeCritics(config), robot, v, omega, dt, goal,
-                goal_tolerance, field);
+  DwaCritics critics = MakeCritics(config);
+  return Decide(config, &critics, robot, v, omega, dt, goal, goal_tolerance,
+                field);
 }
 
 void TraceCandidates(const DwaConfig& config, const DwaDecision& decision,
@@ -246,8 +240,10 @@ void TraceCandidates(const DwaConfig& config, const DwaDecision& decision,
   for (size_t i = 0; i < decision.candidates.size(); ++i) {
     const Candidate& c = decision.candidates[i];
     TracePolyline line;
-    line.name =
-        c.rejection == Rejection::kNone ? "arc" : "arc_rejected_collision";
+    line.name = c.rejection == Rejection::kNone ? "arc"
+                : c.rejection == Rejection::kCollision
+                    ? "arc_rejected_collision"
+                    : "arc_rejected_critic";
     line.frame = TraceFrame::kBody;
     line.points.emplace_back(0.0, 0.0);
     for (int k = 0; k < steps; ++k) {
@@ -265,6 +261,11 @@ void TraceCandidates(const DwaConfig& config, const DwaDecision& decision,
   trace->scalars["candidates"] =
       static_cast<double>(decision.candidates.size());
   trace->scalars["rejected_collision"] = decision.rejected_collision;
+  // Only when some were: no built-in critic rejects, and the traces of
+  // before stay as they were.
+  if (decision.rejected_critic > 0) {
+    trace->scalars["rejected_critic"] = decision.rejected_critic;
+  }
   trace->notes["mode"] = decision.mode;
 }
 

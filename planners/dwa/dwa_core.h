@@ -37,8 +37,8 @@ struct DwaConfig {
   double margin = 0.05;           // m added around the footprint
   double v_min = 0.0;             // no reversing: the camera looks forward
   double turn_rate = 0.8;         // fraction of omega_max when no arc is safe
-  // The critics scoring the admissible arcs (critics.h), each weighted by
-  // its <name>_weight above.
+  // The critics scoring the admissible arcs (critics.h: their table gives
+  // each its weight member above, <name>_weight), in this order.
   std::string critics = "heading,clearance,velocity";
 
   static const ConfigTable<DwaConfig>& Table();
@@ -48,7 +48,7 @@ struct DwaConfig {
 
 // The critics config.critics names, scaled by their weights. Throws
 // ParamError("critics", ...) naming an unknown critic and the known ones.
-std::vector<Critic> MakeCritics(const DwaConfig& config);
+DwaCritics MakeCritics(const DwaConfig& config);
 
 // The velocities reachable within one control period from the measured
 // velocity under the acceleration limits, within the robot's limits.
@@ -58,7 +58,11 @@ struct Window {
 Window DynamicWindow(double v, double omega, const RobotSpec& robot, double dt,
                      double v_min);
 
-enum class Rejection { kNone, kCollision };
+enum class Rejection {
+  kNone,
+  kCollision,  // It cannot stop before the first contact.
+  kCritic,     // A critic scored it negative.
+};
 
 struct Candidate {
   double v = 0.0;
@@ -74,6 +78,7 @@ struct DwaDecision {
   std::vector<Candidate> candidates;
   int best = -1;  // Index of the chosen candidate, -1 when none.
   int rejected_collision = 0;
+  int rejected_critic = 0;
   std::string mode;  // "arc", "no_admissible_arc", "at_goal"
   // The critics' raw values: candidates x critics, row-major, in the order
   // of `critic_names`.
@@ -85,18 +90,19 @@ struct DwaDecision {
   double CriticValue(size_t i, const std::string& name) const;
 };
 
-// One DWA decision. An arc is admissible when the robot, holding the
+// One DWA decision. Each critic is prepared once (not at the goal), then
+// scores every candidate. An arc is admissible when the robot, holding the
 // command for one control period `dt` and then braking at a_max and
 // alpha_max, stops before the first contact of its footprint (grown by the
 // margin) along the roll-out (Fox's admissible velocities, with the
-// reaction delay, and measured to the last sample known free). Admissible
-// arcs are scored by G = sum of scale_k critic_k (by default alpha heading
-// + beta clearance + gamma velocity), each critic's value divided by its
-// sum over the admissible arcs (so no term's scale dominates and the
-// weights trade like against like). With no admissible arc the robot turns
-// in place towards the side whose in-place rotation keeps more clearance;
-// at the goal it stops.
-DwaDecision Decide(const DwaConfig& config, const std::vector<Critic>& critics,
+// reaction delay, and measured to the last sample known free), and no
+// critic scores it negative. Admissible arcs are scored by G = sum of
+// scale_k critic_k (by default alpha heading + beta clearance + gamma
+// velocity), each critic's value divided by its sum over the admissible
+// arcs (so no term's scale dominates and the weights trade like against
+// like). With no admissible arc the robot turns in place towards the side
+// whose in-place rotation keeps more clearance; at the goal it stops.
+DwaDecision Decide(const DwaConfig& config, DwaCritics* critics,
                    const RobotSpec& robot, double v, double omega, double dt,
                    const Eigen::Vector2d& goal, double goal_tolerance,
                    const ObstacleField& field);

@@ -37,7 +37,7 @@ Action DwaPlanner::Act(const Observation& o, PlannerTrace* trace) {
   }
   const motion::ShapeObstacleField field(*o.reference_obstacles);
   const dwa::DwaDecision decision =
-      dwa::Decide(config_.dwa, critics_, o.robot, o.v, o.omega, o.dt,
+      dwa::Decide(config_.dwa, &critics_, o.robot, o.v, o.omega, o.dt,
                   o.goal_body, o.goal_tolerance, field);
   if (trace != nullptr) {
     dwa::TraceCandidates(config_.dwa, decision, trace);

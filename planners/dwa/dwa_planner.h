@@ -35,7 +35,7 @@ class DwaPlanner : public Planner {
  private:
   PlannerContext context_;
   Config config_;
-  std::vector<dwa::Critic> critics_;
+  dwa::DwaCritics critics_;
 };
 
 }  // namespace povbench

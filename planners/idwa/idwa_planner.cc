@@ -57,7 +57,7 @@ Action IdwaPlanner::Act(const Observation& o, PlannerTrace* trace) {
   memory_.AppendOutOfView(&points);
   const motion::PointObstacleField field(std::move(points));
   const dwa::DwaDecision decision =
-      dwa::Decide(config_.dwa, critics_, o.robot, o.v, o.omega, o.dt,
+      dwa::Decide(config_.dwa, &critics_, o.robot, o.v, o.omega, o.dt,
                   o.goal_body, o.goal_tolerance, field);
   if (trace != nullptr) {
     dwa::TraceCandidates(config_.dwa, decision, trace);

@@ -45,7 +45,7 @@ class IdwaPlanner : public Planner {
  private:
   PlannerContext context_;
   Config config_;
-  std::vector<dwa::Critic> critics_;
+  dwa::DwaCritics critics_;
   // Remembered points within this range: what the robot turns past.
   static constexpr double kMemoryRange = 2.0;
   motion::PointMemory memory_;

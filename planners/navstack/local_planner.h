@@ -6,8 +6,9 @@
 #include <Eigen/Core>
 
 #include "planners/api/observation.h"
-#include "planners/motion/arc.h"
+#include "planners/motion/footprint_distance.h"
 #include "planners/navstack/costmap.h"
+#include "planners/navstack/costmap_critics.h"
 
 namespace povbench::navstack {
 
@@ -29,6 +30,8 @@ struct LocalPlannerSpec {
   double sim_dt = 0.0;                    // s, 0: the granularities
   int vx_samples = 6;
   int vtheta_samples = 20;
+  // The critics' scales (costmap_critics.cc's table: path_distance,
+  // goal_distance, obstacle_cost).
   double pdist_scale = 0.75;
   double gdist_scale = 1.0;
   double occdist_scale = 0.1;
@@ -53,19 +56,29 @@ struct LocalDecision {
   Eigen::Vector2d local_goal = Eigen::Vector2d::Zero();  // odom frame
 };
 
-// One local decision as base_local_planner's TrajectoryPlanner makes it:
-// the global plan's part within the local costmap (pruned behind the
-// robot) gives the path and goal distance maps; the (v, omega) samples of
-// the dynamic window are rolled out for sim_time from the measured
-// velocity (accelerating at the limits, Euler steps) and each costs
-// pdist path_dist + gdist goal_dist + occdist occ_cost at its last pose,
-// the least winning; a pose whose footprint outline meets a lethal cell
-// rejects the trajectory, one where a distance map does not reach makes
-// it impossible. Then in-place rotations, then backing up at escape_vel,
-// which base_local_planner commands even when it would hit something.
+// One local decision as base_local_planner's TrajectoryPlanner makes it,
+// built from nav-stack's critics (costmap_critics.h): the global plan's
+// part within the local costmap (pruned behind the robot) prepares them
+// (the path and goal distance maps); the (v, omega) samples of the dynamic
+// window are rolled out for sim_time from the measured velocity
+// (accelerating at the limits, Euler steps), every critic scoring each
+// pose; the first pose a critic refuses ends the trajectory, which then
+// costs the greatest refusal there (kHits: the footprint's outline meets a
+// lethal cell, as base_local_planner checks the footprint first;
+// kImpossible: a distance map does not reach). Otherwise it costs
+// pdist path_dist + gdist goal_dist + occdist occ_cost (each critic's
+// folded score times its scale, summed in the critics' order), the least
+// winning. Then in-place rotations, then backing up at escape_vel, which
+// base_local_planner commands even when it would hit something.
 class LocalPlanner {
  public:
+  // With nav-stack's critics, all of its table's.
   explicit LocalPlanner(const LocalPlannerSpec& spec);
+  // With these critics, in this order (tests); one of them must be a
+  // GoalDistanceCritic, which the in-place rotations look ahead with.
+  LocalPlanner(const LocalPlannerSpec& spec, CostmapCritics critics);
+  LocalPlanner(const LocalPlanner&) = delete;
+  LocalPlanner& operator=(const LocalPlanner&) = delete;
 
   LocalDecision Decide(const Costmap& local, const Pose2& pose,
                        const std::vector<Eigen::Vector2d>& plan, double v,
@@ -81,6 +94,43 @@ class LocalPlanner {
   const std::vector<double>& arc_scores() const { return arc_scores_; }
 
  private:
+  // The (v, omega) samples of the window at the controller period, as
+  // createTrajectories with dwa: true bounds it.
+  struct Samples {
+    double v_lo, dv, w_lo, dw;
+    int nv, nw;
+  };
+  // Where every roll-out of a decision starts.
+  struct Start {
+    const Costmap* map;
+    Pose2 pose;
+    double v, omega;
+  };
+
+  Samples WindowSamples(double v, double omega, double dt,
+                        const RobotSpec& robot) const;
+  // Prepares every critic for this decision; the local goal into *d.
+  void PrepareCritics(const Costmap& local, const Pose2& pose,
+                      const std::vector<Eigen::Vector2d>& plan,
+                      LocalDecision* d);
+  // For each speed the straight arc, then yaw rates from the window's
+  // least; the strictly cheaper wins.
+  void SampleForward(const Start& s, const Samples& w, LocalDecision* d);
+  // In-place rotations towards where the goal distance is least.
+  void SampleRotations(const Start& s, const Samples& w, LocalDecision* d);
+  // Backing up at escape_vel when nothing is valid; false when even that
+  // is impossible.
+  bool Escape(const Start& s, const RobotSpec& robot, LocalDecision* d);
+  // generateTrajectory of (cv, cw): its cost or its refusal; its last
+  // pose checked into *end; counted (and its arc kept) into *d.
+  double RollOut(const Start& s, double cv, double cw, Pose2* end,
+                 LocalDecision* d);
+  int Steps(double cv, double cw) const;
+  // Every critic's score of `pose`, folded into scores_; the greatest
+  // refusal, or 0 when none refuses.
+  double ScorePose(const motion::FootprintPose& pose);
+  // The critics' folded scores weighted by their scales, summed in order.
+  double WeightedCost() const;
   // After a valid decision: base_local_planner's guard against
   // oscillating in place (a rotation one way after one the other way marks
   // the first direction stuck, until the robot has moved
@@ -88,39 +138,18 @@ class LocalPlanner {
   void UpdateFlags(const Pose2& pose, const LocalDecision& d);
 
   LocalPlannerSpec spec_;
+  CostmapCritics critics_;
+  const GoalDistanceCritic* goal_critic_;  // One of critics_.
+  std::vector<double> scores_;             // Per critic, the roll-out's.
   bool record_arcs_ = true;
   bool rotating_negative_ = false, rotating_positive_ = false;
   bool stuck_negative_ = false, stuck_positive_ = false;
   bool escaping_ = false;
   Eigen::Vector2d rotated_at_ = Eigen::Vector2d::Zero();
   Pose2 escaped_at_;
-  std::vector<int> path_distance_, goal_distance_;
+  std::vector<Eigen::Vector2d> arc_;  // The roll-out's, when recorded.
   std::vector<std::vector<Eigen::Vector2d>> arcs_;
   std::vector<double> arc_scores_;
 };
-
-// The cells of `footprint` (length, width) centred at `pose`, filled:
-// MapGrid's cells "within the robot", which its distances may cross
-// whatever their cost. CV_8U, 255 inside.
-cv::Mat RobotCells(const Costmap& map, const Pose2& pose,
-                   const Eigen::Vector2d& footprint);
-
-// Distances in 4-neighbour steps from the seed cells through cells below
-// the inscribed cost or within `robot` (MapGrid's; a seed counts whatever
-// its cost, as MapGrid's path cells do), -1 where unreachable.
-void GridDistances(const Costmap& map,
-                   const std::vector<Eigen::Vector2i>& seeds,
-                   std::vector<int>* distance,
-                   const cv::Mat& robot = cv::Mat());
-
-// base_local_planner's footprint cost of the rectangle `footprint`
-// (length, width) centred at `center` turned by `yaw`, in the map's frame:
-// the largest cost on its outline (sampled every cell) and at its centre
-// (the trajectory's occ_cost adds the centre cell), or -1 when the outline
-// meets a lethal cell or leaves the map (CostmapModel::footprintCost
-// checks the outline only: cells inside it, the centre's too, may be
-// inscribed or lethal).
-double FootprintCostAt(const Costmap& map, const Eigen::Vector2d& center,
-                       double yaw, const Eigen::Vector2d& footprint);
 
 }  // namespace povbench::navstack

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "planners/navstack/footprint_cost.h"
+
 namespace povbench {
 
 using Eigen::Vector2d;
@@ -22,12 +24,8 @@ constexpr Recovery kRecoveries[] = {
     Recovery::kRotate};
 constexpr int kRecoveryCount = 4;
 
-}  // namespace
-
-const ConfigTable<NavStackConfig>& NavStackConfig::Table() {
-  using C = NavStackConfig;
+const ConfigTable<navstack::CostmapSpec>& CostmapTable() {
   using navstack::CostmapSpec;
-  using navstack::LocalPlannerSpec;
   static const ConfigTable<CostmapSpec> costmap =
       ConfigTable<CostmapSpec>()
           .Number("resolution", &CostmapSpec::resolution, 0.01, 0.5,
@@ -40,53 +38,60 @@ const ConfigTable<NavStackConfig>& NavStackConfig::Table() {
                   "m of inflated cost around obstacles")
           .Number("cost_scaling_factor", &CostmapSpec::cost_scaling_factor, 0.0,
                   100.0, "1/m, exponential decay of the inflated cost");
-  static const ConfigTable<LocalPlannerSpec> local =
-      ConfigTable<LocalPlannerSpec>()
-          .Number("max_vel_x", &LocalPlannerSpec::max_vel_x, 0.01, 10.0,
-                  "m/s, top forward speed")
-          .Number("min_vel_x", &LocalPlannerSpec::min_vel_x, 0.0, 10.0,
-                  "m/s, least forward speed of a moving sample")
-          .Number("max_vel_theta", &LocalPlannerSpec::max_vel_theta, 0.01, 10.0,
-                  "rad/s, top yaw rate")
-          .Number("min_in_place_vel_theta",
-                  &LocalPlannerSpec::min_in_place_vel_theta, 0.0, 10.0,
-                  "rad/s, least yaw rate of an in-place rotation")
-          .Number("acc_lim_x", &LocalPlannerSpec::acc_lim_x, 0.01, 100.0,
-                  "m/s^2 of the dynamic window")
-          .Number("acc_lim_theta", &LocalPlannerSpec::acc_lim_theta, 0.01,
-                  100.0, "rad/s^2 of the dynamic window")
-          .Number("sim_time", &LocalPlannerSpec::sim_time, 0.1, 10.0,
-                  "s, how far ahead each sample is rolled out")
-          .Number("sim_granularity", &LocalPlannerSpec::sim_granularity, 0.001,
-                  1.0, "m between the rolled-out poses")
-          .Number("angular_sim_granularity",
-                  &LocalPlannerSpec::angular_sim_granularity, 0.001, 1.0,
-                  "rad between the rolled-out poses")
-          .Number("sim_dt", &LocalPlannerSpec::sim_dt, 0.0, 1.0,
-                  "s between the rolled-out poses instead of the "
-                  "granularities (0: the granularities)")
-          .Integer("vx_samples", &LocalPlannerSpec::vx_samples, 1, 100,
-                   "forward speed samples")
-          .Integer("vtheta_samples", &LocalPlannerSpec::vtheta_samples, 1, 200,
-                   "yaw rate samples")
-          .Number("pdist_scale", &LocalPlannerSpec::pdist_scale, 0.0, 100.0,
-                  "weight of the distance from the global path (cells)")
-          .Number("gdist_scale", &LocalPlannerSpec::gdist_scale, 0.0, 100.0,
-                  "weight of the distance from the local goal (cells)")
-          .Number("occdist_scale", &LocalPlannerSpec::occdist_scale, 0.0, 100.0,
-                  "weight of the largest footprint cost (0-252)")
-          .Number("escape_vel", &LocalPlannerSpec::escape_vel, -1.0, 0.0,
-                  "m/s backwards when no sample is valid (0: never)")
-          .Number("oscillation_reset_dist",
-                  &LocalPlannerSpec::oscillation_reset_dist, 0.0, 10.0,
-                  "m of travel that clears the in-place rotation flags")
-          .Number("escape_reset_dist", &LocalPlannerSpec::escape_reset_dist,
-                  0.0, 10.0, "m of travel that ends an escape")
-          .Number("escape_reset_theta", &LocalPlannerSpec::escape_reset_theta,
-                  0.0, 10.0, "rad of turn that ends an escape");
+  return costmap;
+}
+
+// base_local_planner's parameters; its critics' scales come from their
+// table, the one list of them.
+const ConfigTable<navstack::LocalPlannerSpec>& LocalTable() {
+  using S = navstack::LocalPlannerSpec;
+  static const ConfigTable<S> local = [] {
+    ConfigTable<S> t;
+    t.Number("max_vel_x", &S::max_vel_x, 0.01, 10.0, "m/s, top forward speed")
+        .Number("min_vel_x", &S::min_vel_x, 0.0, 10.0,
+                "m/s, least forward speed of a moving sample")
+        .Number("max_vel_theta", &S::max_vel_theta, 0.01, 10.0,
+                "rad/s, top yaw rate")
+        .Number("min_in_place_vel_theta", &S::min_in_place_vel_theta, 0.0, 10.0,
+                "rad/s, least yaw rate of an in-place rotation")
+        .Number("acc_lim_x", &S::acc_lim_x, 0.01, 100.0,
+                "m/s^2 of the dynamic window")
+        .Number("acc_lim_theta", &S::acc_lim_theta, 0.01, 100.0,
+                "rad/s^2 of the dynamic window")
+        .Number("sim_time", &S::sim_time, 0.1, 10.0,
+                "s, how far ahead each sample is rolled out")
+        .Number("sim_granularity", &S::sim_granularity, 0.001, 1.0,
+                "m between the rolled-out poses")
+        .Number("angular_sim_granularity", &S::angular_sim_granularity, 0.001,
+                1.0, "rad between the rolled-out poses")
+        .Number("sim_dt", &S::sim_dt, 0.0, 1.0,
+                "s between the rolled-out poses instead of the "
+                "granularities (0: the granularities)")
+        .Integer("vx_samples", &S::vx_samples, 1, 100, "forward speed samples")
+        .Integer("vtheta_samples", &S::vtheta_samples, 1, 200,
+                 "yaw rate samples");
+    // pdist_scale, gdist_scale, occdist_scale.
+    motion::DeclareWeights(navstack::CostmapCriticTable(), &t);
+    t.Number("escape_vel", &S::escape_vel, -1.0, 0.0,
+             "m/s backwards when no sample is valid (0: never)")
+        .Number("oscillation_reset_dist", &S::oscillation_reset_dist, 0.0, 10.0,
+                "m of travel that clears the in-place rotation flags")
+        .Number("escape_reset_dist", &S::escape_reset_dist, 0.0, 10.0,
+                "m of travel that ends an escape")
+        .Number("escape_reset_theta", &S::escape_reset_theta, 0.0, 10.0,
+                "rad of turn that ends an escape");
+    return t;
+  }();
+  return local;
+}
+
+}  // namespace
+
+const ConfigTable<NavStackConfig>& NavStackConfig::Table() {
+  using C = NavStackConfig;
   static const ConfigTable<C> table =
       ConfigTable<C>()
-          .Include(&C::costmap, costmap)
+          .Include(&C::costmap, CostmapTable())
           .Number("footprint_length", &C::footprint_length, 0.05, 5.0,
                   "m, the costmap footprint's length (before padding)")
           .Number("footprint_width", &C::footprint_width, 0.05, 5.0,
@@ -97,7 +102,7 @@ const ConfigTable<NavStackConfig>& NavStackConfig::Table() {
                   "m, side of the rolling local costmap")
           .Number("global_size", &C::global_size, 1.0, 200.0,
                   "m, side of the global costmap (centred on the start)")
-          .Include(&C::local, local)
+          .Include(&C::local, LocalTable())
           .Number("planner_frequency", &C::planner_frequency, 0.0, 50.0,
                   "Hz of replanning while the costmap changes (0: only "
                   "when the local planner fails)")

@@ -10,6 +10,7 @@
 #include "planners/navstack/costmap.h"
 #include "planners/navstack/global_planner.h"
 #include "planners/navstack/local_planner.h"
+#include "planners/navstack/map_grid.h"
 #include "test/test_support.h"
 
 namespace povbench::navstack {
