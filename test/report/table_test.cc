@@ -135,7 +135,7 @@ TEST(Table, OffNavigableAndBarnColumnsWhenTheReportHasThem) {
       {{{"class", "road"}, {"polygon", {{0, 0}, {1, 0}, {1, 1}}}}});
   Summarize(&report);
   const std::string table = FormatTables(report, TableFormat::kMarkdown);
-  EXPECT_NE(table.find("| Compute wall p50/p95 ms | Off-nav m | BARN score |"),
+  EXPECT_NE(table.find("| Compute CPU p50/p95 ms | Off-nav m | BARN score |"),
             std::string::npos)
       << table;
   // Fewer metres off is best, a higher BARN score is best.
