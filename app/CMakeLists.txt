@@ -5,6 +5,7 @@ add_library(povbench_app
   command_spec.cc
   commands.cc
   data_paths.cc
+  did_you_mean.cc
   export_command.cc
   gate_command.cc
   html_command.cc

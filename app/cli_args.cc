@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/command_spec.h"
+#include "app/did_you_mean.h"
 #include "common/input_error.h"
 
 namespace povbench {
@@ -34,10 +35,14 @@ CliArgs::CliArgs(const CommandSpec& spec, const std::vector<std::string>& argv)
     }
     if (spec == nullptr) {
       std::string known;
+      std::vector<std::string> names;
       for (const OptionSpec& o : options) {
         known += (known.empty() ? "--" : ", --") + o.name;
+        names.push_back(o.name);
       }
+      const std::optional<std::string> meant = NearestName(name, names);
       Fail("--" + name, "unknown option for `povbench " + command_ + "`" +
+                            (meant ? "; did you mean --" + *meant + "?" : "") +
                             (known.empty() ? "" : " (known: " + known + ")") +
                             "; see `povbench help " + command_ + "`");
     }

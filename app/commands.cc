@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 
+#include "app/did_you_mean.h"
 #include "common/input_error.h"
 
 namespace povbench {
@@ -65,9 +66,9 @@ const Command& FindCommand(const std::string& name) {
     for (const auto& [n, c] : Commands()) {
       known += (known.empty() ? "" : ", ") + n;
     }
-    throw InputError(
-        "povbench", name,
-        "unknown command (known: " + known + "; see `povbench help`)");
+    throw InputError("povbench", name,
+                     "unknown command" + DidYouMean(name, CommandNames()) +
+                         " (known: " + known + "; see `povbench help`)");
   }
   return it->second;
 }

@@ -12,4 +12,11 @@ namespace povbench {
 // every place looked at when none holds it.
 std::string DefaultDataPath(const std::string& relative);
 
+// A file the user names (a suite or scenario to run): itself when it
+// exists or is absolute; a relative path that is not in the current
+// directory is looked for as one of povbench's own files (the same places
+// as DefaultDataPath), so `povbench run scenarios/env1.json` works from any
+// directory. Throws InputError naming every place looked at.
+std::string InputPath(const std::string& given);
+
 }  // namespace povbench

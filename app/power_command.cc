@@ -3,6 +3,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/did_you_mean.h"
 #include "common/fixed_text.h"
 #include "common/input_error.h"
 #include "report/power.h"
@@ -52,8 +53,9 @@ PowerFormat ParsePowerFormat(const CliArgs& args) {
   if (text == "json") {
     return PowerFormat::kJson;
   }
-  args.Fail("--format",
-            "unknown format \"" + text + "\" (known: md, csv, json)");
+  args.Fail("--format", "unknown format \"" + text + "\"" +
+                            DidYouMean(text, {"md", "csv", "json"}) +
+                            " (known: md, csv, json)");
 }
 
 }  // namespace

@@ -207,7 +207,7 @@ int Run(const std::vector<std::string>& argv, std::vector<std::string> files,
   const CliArgs args(RunCommandSpec(), argv);
   const std::string command = "run";
   for (const std::string& f : args.positional()) {
-    files.push_back(f);
+    files.push_back(InputPath(f));
   }
   if (files.empty()) {
     args.FailUsage();

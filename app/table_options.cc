@@ -1,5 +1,6 @@
 #include "app/table_options.h"
 
+#include "app/did_you_mean.h"
 #include "common/input_error.h"
 
 namespace povbench {
@@ -12,7 +13,9 @@ TableFormat ParseTableFormat(const std::string& text) {
   if (text == "latex" || text == "tex")
     return TableFormat::kLatex;
   throw InputError("povbench table", "--format",
-                   "unknown format \"" + text + "\" (known: md, csv, latex)");
+                   "unknown format \"" + text + "\"" +
+                       DidYouMean(text, {"md", "csv", "latex"}) +
+                       " (known: md, csv, latex)");
 }
 
 TableLayout ParseTableLayout(const std::string& text) {
@@ -21,7 +24,9 @@ TableLayout ParseTableLayout(const std::string& text) {
   if (text == "wide")
     return TableLayout::kWide;
   throw InputError("povbench table", "--layout",
-                   "unknown layout \"" + text + "\" (known: long, wide)");
+                   "unknown layout \"" + text + "\"" +
+                       DidYouMean(text, {"long", "wide"}) +
+                       " (known: long, wide)");
 }
 
 ComputeColumns ParseComputeColumns(const std::string& text) {
@@ -32,7 +37,9 @@ ComputeColumns ParseComputeColumns(const std::string& text) {
   if (text == "both")
     return ComputeColumns::kBoth;
   throw InputError("povbench table", "--compute",
-                   "unknown clock \"" + text + "\" (known: wall, cpu, both)");
+                   "unknown clock \"" + text + "\"" +
+                       DidYouMean(text, {"wall", "cpu", "both"}) +
+                       " (known: wall, cpu, both)");
 }
 
 }  // namespace povbench

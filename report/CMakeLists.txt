@@ -20,6 +20,7 @@ add_custom_command(
 add_library(povbench_report
   barn_export.cc
   best_marks.cc
+  completeness.cc
   csv_table.cc
   episode_result.cc
   gate.cc

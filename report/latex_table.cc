@@ -20,7 +20,17 @@ std::string LatexEscape(std::string_view text) {
         out += '\\';
         out += c;
         break;
-      // These three have no backslash form that prints them.
+      // These have no backslash form that prints them; < > | would print
+      // as other glyphs in LaTeX's default (OT1) font encoding.
+      case '<':
+        out += "\\textless{}";
+        break;
+      case '>':
+        out += "\\textgreater{}";
+        break;
+      case '|':
+        out += "\\textbar{}";
+        break;
       case '~':
         out += "\\textasciitilde{}";
         break;

@@ -5,6 +5,7 @@
 #include "common/fixed_text.h"
 #include "report/best_marks.h"
 #include "report/comparison_tables.h"
+#include "report/completeness.h"
 #include "report/long_columns.h"
 
 namespace povbench {
@@ -38,11 +39,24 @@ std::vector<TableColumn> Header(const std::vector<LongColumn>& columns,
   return header;
 }
 
-TableRow FirstCells(const SummaryRow& s, bool repeats) {
+// The n cell: pairs x trials with repeats; "n of N" when the row misses
+// episodes its run asked for (report/completeness.h).
+std::string CountCell(const SummaryRow& s, bool repeats, int expected) {
+  const std::string count =
+      repeats ? std::to_string(s.pairs) + " x " + std::to_string(s.repeats)
+              : std::to_string(s.n);
+  if (expected <= s.n) {
+    return count;
+  }
+  const std::string missing =
+      std::to_string(s.n) + " of " + std::to_string(expected);
+  return repeats ? count + " (" + missing + ")" : missing;
+}
+
+TableRow FirstCells(const SummaryRow& s, bool repeats, int expected) {
   return {{s.scenario},
           {s.planner},
-          {repeats ? std::to_string(s.pairs) + " x " + std::to_string(s.repeats)
-                   : std::to_string(s.n)},
+          {CountCell(s, repeats, expected)},
           {Fixed(s.success_rate, 2) + " [" + Fixed(s.success_ci95.first, 2) +
            ", " + Fixed(s.success_ci95.second, 2) + "]"}};
 }
@@ -76,6 +90,7 @@ void MarkBestPerScenario(
 TableModel LongTable(const Report& report, ComputeColumns compute) {
   const std::vector<LongColumn> columns = LongColumns(report, compute);
   const bool repeats = HasRepeats(report);
+  const Completeness completeness = CompletenessOf(report);
   TableModel table;
   table.columns = Header(columns, repeats);
   table.bold_column = "best";
@@ -87,7 +102,7 @@ TableModel LongTable(const Report& report, ComputeColumns compute) {
       table.group_starts.push_back(table.rows.size());
       scenario = s.scenario;
     }
-    TableRow row = FirstCells(s, repeats);
+    TableRow row = FirstCells(s, repeats, completeness.ExpectedIn(s));
     values[kSuccessColumn].push_back(s.success_rate);
     for (size_t k = 0; k < columns.size(); ++k) {
       ColumnValue v = ValueOf(columns[k], s);

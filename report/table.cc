@@ -4,6 +4,7 @@
 #include <set>
 
 #include "report/comparison_tables.h"
+#include "report/completeness.h"
 #include "report/table_writer.h"
 
 namespace povbench {
@@ -43,14 +44,36 @@ std::string PairedTestsIntro(const Report& report, TableFormat format) {
   return intro;
 }
 
+// Above the tables of a report that misses episodes, where the format has
+// prose (CSV's cells say "n of N" themselves).
+std::string PartialMark(const Report& report, TableFormat format) {
+  const std::string note = PartialNote(CompletenessOf(report));
+  if (note.empty()) {
+    return "";
+  }
+  switch (format) {
+    case TableFormat::kMarkdown:
+      return "> **" + note + "**\n\n";
+    case TableFormat::kLatex:
+      return "% " + note + "\n";
+    case TableFormat::kHtml:
+      return "<p class=\"partial\"><strong>" + HtmlEscape(note) +
+             "</strong></p>\n";
+    case TableFormat::kCsv:
+      return "";
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string FormatTables(const Report& report, TableFormat format,
                          TableLayout layout, ComputeColumns compute) {
   std::string out =
-      WriteTable(layout == TableLayout::kLong ? LongTable(report, compute)
-                                              : WideTable(report),
-                 format);
+      PartialMark(report, format) + WriteTable(layout == TableLayout::kLong
+                                                   ? LongTable(report, compute)
+                                                   : WideTable(report),
+                                               format);
   if (!report.comparisons.empty()) {
     out += "\n" + PairedTestsIntro(report, format) +
            WriteTable(PairedTestsTable(report), format);

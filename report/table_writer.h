@@ -23,7 +23,8 @@ std::string WriteCsvTable(const TableModel& table);
 std::string CsvQuote(std::string_view text);
 
 // A booktabs tabular, \midrule between groups, \textbf. The escape makes
-// LaTeX's ten special characters (# $ % & _ { } ~ ^ \) print as themselves.
+// LaTeX's ten special characters (# $ % & _ { } ~ ^ \) and < > | (other glyphs
+// in the default OT1 encoding) print as themselves.
 std::string WriteLatexTable(const TableModel& table);
 std::string LatexEscape(std::string_view text);
 

@@ -8,6 +8,7 @@
 #include "common/fixed_text.h"
 #include "report/best_marks.h"
 #include "report/comparison_tables.h"
+#include "report/completeness.h"
 
 namespace povbench {
 
@@ -20,6 +21,7 @@ TableModel WideTable(const Report& report) {
   for (const SummaryRow& s : report.summary) {
     cell[{s.planner, s.scenario}] = &s;
   }
+  const Completeness completeness = CompletenessOf(report);
   TableModel table;
   table.bold_column = "best";
   table.columns = {{"Planner", false}};
@@ -40,8 +42,11 @@ TableModel WideTable(const Report& report) {
         continue;
       }
       const SummaryRow& s = *it->second;
-      row.push_back(
-          {Fixed(s.success_rate, 2) + " (" + std::to_string(s.n) + ")"});
+      // The episodes behind the rate, "n of N" when some are missing.
+      const int expected = completeness.ExpectedIn(s);
+      row.push_back({Fixed(s.success_rate, 2) + " (" + std::to_string(s.n) +
+                     (expected > s.n ? " of " + std::to_string(expected) : "") +
+                     ")"});
       row.push_back({Fixed(s.Metric("spl"), 3)});
       values[1 + 2 * k].push_back(s.success_rate);
       values[2 + 2 * k].push_back(s.Metric("spl"));

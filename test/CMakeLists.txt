@@ -113,6 +113,11 @@ if(POVBENCH_BUILD_TESTS)
   # they first ran (scenarios/readings/README.md).
   add_test(NAME ReadingsMapsUnchanged
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/make_readings_maps --check)
+  # The README's recipe for gating one's own planner, run as written.
+  add_test(NAME ReadmeCiRecipe
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/readme_ci_recipe.sh
+            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(ReadmeCiRecipe PROPERTIES TIMEOUT 300)
   # The Python module (python/, docs/python.md) under Debian's interpreter:
   # Python planners against the C++ plugin, observation views, errors,
   # reports as DataFrames, Env and VectorEnv (test/python/).

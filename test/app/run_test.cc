@@ -15,7 +15,9 @@
 #include "engine/journal.h"
 #include "engine/runner.h"
 #include "engine/suite.h"
+#include "report/completeness.h"
 #include "report/report.h"
+#include "report/table.h"
 #include "test/test_support.h"
 #include <signal.h>
 #include <sys/wait.h>
@@ -173,6 +175,16 @@ TEST(Run, CtrlCWritesTheFinishedEpisodes) {
   const Report partial = ReadReport(out);
   EXPECT_GE(partial.episodes.size(), 1u);
   EXPECT_LT(partial.episodes.size(), 12u);
+  // Its tables say it is partial (12 episodes asked for: the tiny
+  // scenario's 4 pairs x 3 planners), and which rows miss episodes.
+  const Completeness c = CompletenessOf(partial);
+  EXPECT_TRUE(c.partial());
+  EXPECT_EQ(c.expected, 12);
+  const std::string md = FormatTables(partial, TableFormat::kMarkdown);
+  EXPECT_EQ(md.rfind("> **partial: " + std::to_string(c.present) + " of 12", 0),
+            0u)
+      << md;
+  EXPECT_NE(md.find(" of 4 |"), std::string::npos) << md;
 }
 
 // Planners that fail: one throws on its tenth call, one returns NaN.

@@ -33,12 +33,14 @@ TEST(CsvQuote, QuotesFieldsWithCommasQuotesOrLineBreaks) {
   EXPECT_EQ(CsvQuote(""), "");
 }
 
-TEST(LatexEscape, PrintsEachOfTheTenSpecialsAsItself) {
+TEST(LatexEscape, PrintsEachSpecialAsItself) {
   EXPECT_EQ(LatexEscape("# $ % & _ { }"), "\\# \\$ \\% \\& \\_ \\{ \\}");
   EXPECT_EQ(LatexEscape("~^\\"),
             "\\textasciitilde{}\\textasciicircum{}\\textbackslash{}");
   EXPECT_EQ(LatexEscape("Success [95% CI] a-b, <0.001 | \"q\""),
-            "Success [95\\% CI] a-b, <0.001 | \"q\"");
+            "Success [95\\% CI] a-b, \\textless{}0.001 \\textbar{} \"q\"");
+  // In OT1, LaTeX's default encoding, these print as other glyphs.
+  EXPECT_EQ(LatexEscape("<>|"), "\\textless{}\\textgreater{}\\textbar{}");
 }
 
 TEST(HtmlEscape, EscapesAmpersandAngleBracketsAndBothQuotes) {
@@ -107,8 +109,9 @@ TEST(WriteTable, EveryFormatEscapesHeadersAndCells) {
             "| x\\|y & z |\n| --- |\n| <a,b> |\n");
   EXPECT_EQ(WriteTable(t, TableFormat::kCsv), "x|y & z\n\"<a,b>\"\n");
   EXPECT_EQ(WriteTable(t, TableFormat::kLatex),
-            "\\begin{tabular}{l}\n\\toprule\nx|y \\& z \\\\\n\\midrule\n"
-            "<a,b> \\\\\n\\bottomrule\n\\end{tabular}\n");
+            "\\begin{tabular}{l}\n\\toprule\nx\\textbar{}y \\& z \\\\\n"
+            "\\midrule\n\\textless{}a,b\\textgreater{} \\\\\n\\bottomrule\n"
+            "\\end{tabular}\n");
   EXPECT_EQ(WriteTable(t, TableFormat::kHtml),
             "<table class=\"sortable\">\n<thead><tr><th>x|y &amp; z</th>"
             "</tr></thead>\n<tbody>\n<tr><td>&lt;a,b&gt;</td></tr>\n"
