@@ -2,7 +2,7 @@
 """The paper's figures from a povbench report (povbench.report/1).
 
 Usage: scripts/plot_report.py REPORT.json [--out DIR] [--maps env3,env5]
-                              [--tasks env3,env5] [--series planners|variants]
+                              [--tasks env3,env5] [--compute cpu|wall]
 
 Writes PNG and SVG, sized for a paper's column (3.5 in wide):
   success_rate.{png,svg}     success rate per environment with Wilson 95 %
@@ -10,7 +10,14 @@ Writes PNG and SVG, sized for a paper's column (3.5 in wide):
   path_length_<env>.{...}    path length per navigation task (pair) over the
                              pairs every planner completed (Figs. C3, C4)
   compute_time.{...}         compute time per action per environment, median
-                             with the 5th-95th percentile of episodes (C1)
+                             with the 5th-95th percentile of episodes (C1):
+                             the planner call's thread CPU time (a busy
+                             machine does not inflate it), wall time with
+                             --compute wall
+  distributions.{...}        box plots per planner and environment of the
+                             time to the goal and the path length (episodes
+                             that reached it) and of the least clearance
+                             (every episode), as OMPL's Planner Arena shows
   trajectories_<env>.{...}   every planner's trajectories on the map (paper
                              Fig. env maps; needs a run with --trajectories)
 Matplotlib comes from Debian's python3-matplotlib (scripts/plot installs it);
@@ -225,15 +232,29 @@ def path_length(report, out, scenario):
     save(fig, out, f"path_length_{scenario}")
 
 
-def compute_time(report, out):
+def compute_clock(report, wanted):
+    """The episodes' key of the compute clock to plot, and its name: CPU
+    time unless wall time is asked for or the report has no CPU times
+    (reports of before they were recorded)."""
+    has_cpu = any("compute_cpu_ms" in e for e in report["episodes"])
+    if wanted == "cpu" and has_cpu:
+        return "compute_cpu_ms", "thread CPU time"
+    if wanted == "cpu":
+        print("the report has no CPU times: plotting wall time", file=sys.stderr)
+    return "compute_ms", "wall time"
+
+
+def compute_time(report, out, wanted="cpu"):
     scenarios = order(report, "scenarios")
     planners = order(report, "planners")
+    key, clock = compute_clock(report, wanted)
     fig, ax = plt.subplots(figsize=(3.5, 2.2))
     width = 0.8 / max(1, len(planners))
     for i, p in enumerate(planners):
         for k, s in enumerate(scenarios):
-            means = sorted(e["compute_ms"]["mean"] for e in report["episodes"]
-                           if e["scenario"] == s and e["planner"] == p and e["actions"] > 0)
+            means = sorted(e[key]["mean"] for e in report["episodes"]
+                           if e["scenario"] == s and e["planner"] == p
+                           and e["actions"] > 0 and key in e)
             if not means:
                 continue
             q = lambda f: means[min(len(means) - 1, int(round(f * (len(means) - 1))))]
@@ -247,11 +268,58 @@ def compute_time(report, out):
     ax.set_xlabel("environment")
     ax.set_ylabel("compute per action (ms)")
     cpu = report.get("context", {}).get("cpu", "")
-    ax.set_title("Compute time per action: episode means,\n"
+    ax.set_title(f"Compute per action ({clock}): episode means,\n"
                  f"median and 5-95 % ({cpu[:40]})")
     ax.legend(ncol=min(len(planners), 4), frameon=False, loc="upper left",
               bbox_to_anchor=(0, -0.22))
     save(fig, out, "compute_time")
+
+
+# The distributions' rows: the episodes' key, its axis label's fallback, and
+# whether only episodes that reached the goal count (a time or a path of a
+# failed episode says how it failed, not how well it went).
+DISTRIBUTIONS = [("time_s", "time (s)", True),
+                 ("path_length_m", "path length (m)", True),
+                 ("min_clearance_m", "least clearance (m)", False)]
+
+
+def distributions(report, out):
+    """Box plots (median, quartiles, whiskers at 1.5 IQR, outliers) per
+    environment and planner, one row per DISTRIBUTIONS entry; a box that
+    has no episode is left out."""
+    scenarios = order(report, "scenarios")
+    planners = order(report, "planners")
+    fig, axes = plt.subplots(len(DISTRIBUTIONS), 1, squeeze=False,
+                             figsize=(max(3.5, 0.9 + 0.32 * len(scenarios) * len(planners)),
+                                      1.7 * len(DISTRIBUTIONS)))
+    width = 0.8 / max(1, len(planners))
+    for row, (key, fallback, reached_only) in enumerate(DISTRIBUTIONS):
+        ax = axes[row][0]
+        for i, p in enumerate(planners):
+            for k, s in enumerate(scenarios):
+                values = [e[key] for e in report["episodes"]
+                          if e["scenario"] == s and e["planner"] == p and key in e
+                          and e[key] is not None and math.isfinite(e[key])
+                          and (e["outcome"] == "success" or not reached_only)]
+                if not values:
+                    continue
+                x = k + (i - (len(planners) - 1) / 2) * width
+                box = ax.boxplot([values], positions=[x], widths=width * 0.8,
+                                 patch_artist=True, manage_ticks=False,
+                                 flierprops={"markersize": 2},
+                                 medianprops={"color": "black", "lw": 0.8})
+                box["boxes"][0].set_facecolor(PALETTE[i % len(PALETTE)])
+        ax.set_xticks(range(len(scenarios)))
+        ax.set_xticklabels(scenarios if row == len(DISTRIBUTIONS) - 1 else [])
+        ax.set_xlim(-0.5, len(scenarios) - 0.5)
+        label = metric_label(report, key, fallback)
+        ax.set_ylabel(label + ("\n(reached)" if reached_only else ""))
+    axes[-1][0].set_xlabel("environment")
+    handles = [plt.Rectangle((0, 0), 1, 1, color=PALETTE[i % len(PALETTE)])
+               for i in range(len(planners))]
+    axes[0][0].legend(handles, planners, ncol=min(len(planners), 6),
+                      frameon=False, loc="lower left", bbox_to_anchor=(0, 1.02))
+    save(fig, out, "distributions")
 
 
 def draw_obstacle(ax, obstacle, colour):
@@ -334,6 +402,9 @@ def main():
                         help="environments for the path-length figures")
     parser.add_argument("--maps", default="env3,env5",
                         help="environments for the trajectory maps ('all': every one)")
+    parser.add_argument("--compute", choices=("cpu", "wall"), default="cpu",
+                        help="the compute figure's clock (default: the planner "
+                             "call's thread CPU time)")
     args = parser.parse_args()
     with open(args.report) as f:
         report = json.load(f)
@@ -346,7 +417,8 @@ def main():
     success_rate(report, out)
     if repeats(report) > 1:
         sensitivity(report, out)
-    compute_time(report, out)
+    compute_time(report, out, args.compute)
+    distributions(report, out)
     scenarios = order(report, "scenarios")
     for s in args.tasks.split(","):
         if s in scenarios:

@@ -674,5 +674,81 @@ class PlotTest(TmpDir):
             os.path.join(self.dir, "trajectories_every_shape.png")))
 
 
+class PlotAnyReportTest(TmpDir):
+    """scripts/plot_report.py makes every figure of any valid report: 0 %,
+    100 % and mixed success, one scenario and two, one trial a pair and
+    two. The 0 % and 100 % reports are a run's episodes with every outcome
+    set, summarised again by `povbench merge`."""
+
+    def run_report(self, name, repeats):
+        suite = {"schema": "povbench.suite/1", "name": name,
+                 "scenarios": [SMALL, EVERY_SHAPE],
+                 "planners": [{"type": "goal-seeker"}, {"type": "dwa"}]}
+        path = self.out(name + "_suite.json")
+        with open(path, "w") as f:
+            json.dump(suite, f)
+        povbench.run(path, out=self.out(name + ".json"), pairs=2, jobs=2,
+                     repeats=repeats, plugins=[PLUGIN], trajectories=True)
+        return self.out(name + ".json")
+
+    def variant(self, source, name, outcome=None, scenario=None):
+        """The report `source` with every outcome set to `outcome` and/or
+        only `scenario` kept, summarised again."""
+        with open(source) as f:
+            report = json.load(f)
+        if scenario:
+            report["episodes"] = [e for e in report["episodes"]
+                                  if e["scenario"] == scenario]
+            report["context"]["order"]["scenarios"] = [scenario]
+        for e in report["episodes"]:
+            if outcome:
+                e["outcome"] = outcome
+                e["reason"] = "" if outcome == "success" else "collided"
+        edited = self.out(name + "_edited.json")
+        with open(edited, "w") as f:
+            json.dump(report, f)
+        merged = subprocess.run([POVBENCH, "merge", "--out", self.out(name + ".json"),
+                                 edited], capture_output=True, text=True)
+        self.assertEqual(merged.returncode, 0, merged.stderr)
+        return self.out(name + ".json")
+
+    def plot(self, report):
+        out = os.path.join(self.dir, os.path.basename(report) + "_figures")
+        done = subprocess.run(
+            ["/usr/bin/python3", os.path.join(SOURCE, "scripts/plot_report.py"),
+             report, "--out", out, "--tasks", "small,every_shape", "--maps", "all"],
+            capture_output=True, text=True,
+            env=dict(os.environ, PYTHONPATH=os.path.join(BUILD, "python")))
+        self.assertEqual(done.returncode, 0, report + ": " + done.stderr)
+        return set(os.listdir(out))
+
+    def test_every_figure_of_every_kind_of_report(self):
+        once = self.run_report("once", None)
+        twice = self.run_report("twice", 2)
+        reports = {
+            "mixed": once, "repeats": twice,
+            "none": self.variant(once, "none", outcome="collision"),
+            "all": self.variant(once, "all", outcome="success"),
+            "all_repeats": self.variant(twice, "all_repeats", outcome="success"),
+            "one_scenario": self.variant(once, "one", scenario="small"),
+        }
+        for name, report in reports.items():
+            with open(report) as f:
+                rates = {r["success_rate"] for r in json.load(f)["summary"]}
+            if name == "none":
+                self.assertEqual(rates, {0.0})
+            if name.startswith("all"):
+                self.assertEqual(rates, {1.0})
+            files = self.plot(report)
+            for figure in ("success_rate", "compute_time", "distributions"):
+                self.assertIn(figure + ".png", files, name)
+                self.assertIn(figure + ".svg", files, name)
+            self.assertIn("trajectories_small.png", files, name)
+            if "repeats" in name:
+                self.assertIn("sensitivity.png", files, name)
+            if name == "one_scenario":
+                self.assertNotIn("trajectories_every_shape.png", files)
+
+
 if __name__ == "__main__":
     unittest.main()
