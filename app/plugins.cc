@@ -24,18 +24,26 @@ OptionSpec PythonOption() {
 
 PlannerRegistry RegistryWithPlugins(const CliArgs& args,
                                     const std::vector<std::string>& files,
-                                    const std::vector<std::string>& more) {
+                                    const std::vector<PythonSpec>& more) {
   PlannerRegistry registry = PlannerRegistry::WithBuiltins();
   for (const std::string& plugin : args.Values("plugin")) {
     registry.LoadPlugin(plugin);
   }
-  std::vector<std::string> python = args.Values("python");
-  std::vector<std::string> found = PythonSpecsOfSuites(files);
-  found.insert(found.end(), more.begin(), more.end());
-  for (const std::string& spec : found) {
-    if (std::find(python.begin(), python.end(), spec) == python.end()) {
-      python.push_back(spec);
+  std::vector<PythonSpec> python;
+  const auto add = [&python](const PythonSpec& s) {
+    if (std::none_of(python.begin(), python.end(),
+                     [&s](const PythonSpec& p) { return p.spec == s.spec; })) {
+      python.push_back(s);
     }
+  };
+  for (const std::string& spec : args.Values("python")) {
+    add({spec, "--python"});
+  }
+  for (const PythonSpec& s : PythonSpecsOfSuites(files)) {
+    add(s);
+  }
+  for (const PythonSpec& s : more) {
+    add(s);
   }
   AddPythonPlanners(python, &registry);
   return registry;

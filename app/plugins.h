@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/cli_args.h"
+#include "app/python_planners.h"
 #include "planners/registry/registry.h"
 
 namespace povbench {
@@ -16,8 +17,8 @@ OptionSpec PythonOption();
 // The built-in planners, those of every `--plugin lib.so` given, and the
 // Python planner classes of every `--python module:Class` given, of the
 // suite `files`' {"python": "module:Class"} entries and of `python`.
-PlannerRegistry RegistryWithPlugins(
-    const CliArgs& args, const std::vector<std::string>& files = {},
-    const std::vector<std::string>& python = {});
+PlannerRegistry RegistryWithPlugins(const CliArgs& args,
+                                    const std::vector<std::string>& files = {},
+                                    const std::vector<PythonSpec>& python = {});
 
 }  // namespace povbench

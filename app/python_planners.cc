@@ -1,5 +1,6 @@
 #include "app/python_planners.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -23,14 +24,14 @@ std::string BridgePath() {
 
 // The bridge's entry point. The library stays loaded for the life of the
 // process: the registry's entries and the interpreter live in it.
-PythonPlannersFunction LoadBridge(const std::string& spec) {
+PythonPlannersFunction LoadBridge(const PythonSpec& spec) {
   const std::string path = BridgePath();
   // RTLD_GLOBAL: Python's own extension modules (numpy's) find libpython's
   // symbols in the global scope, as they do in the python3 binary.
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
   if (handle == nullptr) {
     const char* why = dlerror();
-    throw InputError("--python", spec,
+    throw InputError(spec.source, spec.spec,
                      "cannot load the Python bridge " + path + " (" +
                          (why ? why : "?") +
                          "; it is built when pybind11-dev and python3-dev "
@@ -44,21 +45,45 @@ PythonPlannersFunction LoadBridge(const std::string& spec) {
   return function;
 }
 
+// The bridge's error with the place the failing spec came from: the bridge
+// knows only the spec, and says "--python" for every one.
+InputError FromItsSource(const PythonBridgeResult& result,
+                         const std::vector<PythonSpec>& specs) {
+  for (const PythonSpec& s : specs) {
+    if (result.file == "--python" && result.place == s.spec) {
+      if (s.from_report) {
+        return InputError(s.source, "context.suite.planners: python:" + s.spec,
+                          "the report's Python planner cannot be loaded to "
+                          "run its episodes again (" +
+                              result.problem +
+                              "); put the folder of its module on "
+                              "PYTHONPATH");
+      }
+      return InputError(s.source, s.spec, result.problem);
+    }
+  }
+  return InputError(result.file, result.place, result.problem);
+}
+
 }  // namespace
 
-void AddPythonPlanners(const std::vector<std::string>& specs,
+void AddPythonPlanners(const std::vector<PythonSpec>& specs,
                        PlannerRegistry* registry) {
   if (specs.empty()) {
     return;
   }
+  std::vector<std::string> names;
+  for (const PythonSpec& s : specs) {
+    names.push_back(s.spec);
+  }
   PythonBridgeResult result;
-  LoadBridge(specs.front())(specs, &result);
+  LoadBridge(specs.front())(names, &result);
   if (!result.ok) {
-    throw InputError(result.file, result.place, result.problem);
+    throw FromItsSource(result, specs);
   }
   for (size_t i = 0; i < result.planners.size(); ++i) {
     if (registry->Find(result.planners[i].type) != nullptr) {
-      throw InputError("--python", specs[i],
+      throw InputError(specs[i].source, specs[i].spec,
                        "planner type \"" + result.planners[i].type +
                            "\" is already registered");
     }
@@ -66,9 +91,9 @@ void AddPythonPlanners(const std::vector<std::string>& specs,
   }
 }
 
-std::vector<std::string> PythonSpecsOfSuites(
+std::vector<PythonSpec> PythonSpecsOfSuites(
     const std::vector<std::string>& files) {
-  std::vector<std::string> specs;
+  std::vector<PythonSpec> specs;
   for (const std::string& file : files) {
     try {
       const nlohmann::json doc = ParseJsonFile(file);
@@ -80,8 +105,10 @@ std::vector<std::string> PythonSpecsOfSuites(
         if (entry.is_object() && entry.contains("python") &&
             entry["python"].is_string()) {
           const std::string spec = entry["python"];
-          if (std::find(specs.begin(), specs.end(), spec) == specs.end()) {
-            specs.push_back(spec);
+          if (std::none_of(
+                  specs.begin(), specs.end(),
+                  [&spec](const PythonSpec& s) { return s.spec == spec; })) {
+            specs.push_back({spec, file});
           }
         }
       }
@@ -92,8 +119,8 @@ std::vector<std::string> PythonSpecsOfSuites(
   return specs;
 }
 
-std::vector<std::string> PythonSpecsOfReport(const std::string& report_file) {
-  std::vector<std::string> specs;
+std::vector<PythonSpec> PythonSpecsOfReport(const std::string& report_file) {
+  std::vector<PythonSpec> specs;
   try {
     const nlohmann::json doc = ParseJsonFile(report_file);
     const nlohmann::json planners =
@@ -101,7 +128,7 @@ std::vector<std::string> PythonSpecsOfReport(const std::string& report_file) {
     for (const nlohmann::json& p : planners) {
       const std::string origin = p.is_object() ? p.value("origin", "") : "";
       if (origin.rfind("python:", 0) == 0) {
-        specs.push_back(origin.substr(7));
+        specs.push_back({origin.substr(7), report_file, true});
       }
     }
   } catch (const std::exception&) {
