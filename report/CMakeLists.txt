@@ -1,15 +1,16 @@
-# The results page's script and style are files (report/assets/), made
+# The results page's scripts and style are files (report/assets/), made
 # string literals at build time (report/page_assets.h).
 set(POVBENCH_PAGE_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/assets/page.js)
+set(POVBENCH_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/assets/plots.js)
 set(POVBENCH_PAGE_STYLE ${CMAKE_CURRENT_SOURCE_DIR}/assets/page.css)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/page_assets.cc
   COMMAND ${CMAKE_COMMAND}
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/page_assets.cc
           -DNAMESPACE=povbench
-          -DENTRIES=kPageScript=${POVBENCH_PAGE_SCRIPT},kPageStyle=${POVBENCH_PAGE_STYLE}
+          -DENTRIES=kPageScript=${POVBENCH_PAGE_SCRIPT},kPlotScript=${POVBENCH_PLOT_SCRIPT},kPageStyle=${POVBENCH_PAGE_STYLE}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${POVBENCH_PAGE_SCRIPT} ${POVBENCH_PAGE_STYLE}
+  DEPENDS ${POVBENCH_PAGE_SCRIPT} ${POVBENCH_PLOT_SCRIPT} ${POVBENCH_PAGE_STYLE}
           ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the results page's script and style")
 
@@ -31,6 +32,8 @@ add_library(povbench_report
   markdown_table.cc
   metrics.cc
   outcome.cc
+  page_data.cc
+  page_figures.cc
   pair_estimates.cc
   paired_tests_table.cc
   power.cc

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "report/report.h"
+#include "report/stats.h"
 #include "report/table.h"
 #include "report/table_model.h"
 
@@ -14,8 +15,12 @@ namespace povbench {
 TableModel LongTable(const Report& report, ComputeColumns compute);
 // A row per planner, success rate and SPL per scenario (wide_table.cc).
 TableModel WideTable(const Report& report);
-// The paired tests of report.comparisons (paired_tests_table.cc).
-TableModel PairedTestsTable(const Report& report);
+// The paired tests of report.comparisons (paired_tests_table.cc). With
+// kHolm each p-value column is one family, adjusted over the rows where
+// its test was run (the whole table: every scenario and pair of
+// planners), and its header says "(Holm)".
+TableModel PairedTestsTable(const Report& report,
+                            PAdjustment adjustment = PAdjustment::kNone);
 
 // Whether a comparison is over pairs of several trials: then the tests of
 // record are the pair-level ones (the last columns).

@@ -141,4 +141,23 @@ double Quantile(std::vector<double> values, double q) {
   return values[lo] + (position - lo) * (values[hi] - values[lo]);
 }
 
+std::vector<double> AdjustPValues(const std::vector<double>& p,
+                                  PAdjustment adjustment) {
+  if (adjustment == PAdjustment::kNone) {
+    return p;
+  }
+  std::vector<size_t> order(p.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return p[a] < p[b]; });
+  std::vector<double> out(p.size());
+  double running = 0.0;  // The step-down maximum keeps them monotone.
+  const size_t m = p.size();
+  for (size_t j = 0; j < m; ++j) {
+    running = std::max(running, std::min(1.0, (m - j) * p[order[j]]));
+    out[order[j]] = running;
+  }
+  return out;
+}
+
 }  // namespace povbench

@@ -28,6 +28,18 @@ struct WilcoxonResult {
 };
 WilcoxonResult WilcoxonSignedRank(const std::vector<double>& differences);
 
+// How the p values of a family of tests are shown: as computed, or
+// adjusted by Holm's step-down method (Holm 1979), which keeps the chance
+// of any false rejection in the family at most alpha (where raw p values
+// of 50 tests at 0.05 would reject 2.5 true nulls on average).
+enum class PAdjustment { kNone, kHolm };
+
+// The p values of one family, adjusted (in their given order): Holm's
+// p_(i) = max over j <= i of min(1, (m - j + 1) p_(j)), p_(1) the smallest
+// of the m; unchanged with kNone.
+std::vector<double> AdjustPValues(const std::vector<double>& p,
+                                  PAdjustment adjustment);
+
 // Linear-interpolated quantile q in [0, 1] of unsorted data; 0 if empty.
 double Quantile(std::vector<double> values, double q);
 

@@ -100,5 +100,36 @@ TEST(Quantile, Interpolates) {
   EXPECT_DOUBLE_EQ(Quantile({}, 0.5), 0.0);
 }
 
+// The example of Holm's method on Wikipedia (p = 0.01, 0.04, 0.03, 0.005 at
+// alpha 0.05: only the first and last rejected), adjusted by hand: sorted,
+// 4 x 0.005 = 0.02, 3 x 0.01 = 0.03, 2 x 0.03 = 0.06, 1 x 0.04 = 0.04
+// raised to the running maximum 0.06; R's p.adjust(p, "holm") agrees.
+TEST(Holm, AdjustsTheTextbookExampleInItsGivenOrder) {
+  const std::vector<double> adjusted =
+      AdjustPValues({0.01, 0.04, 0.03, 0.005}, PAdjustment::kHolm);
+  ASSERT_EQ(adjusted.size(), 4u);
+  EXPECT_DOUBLE_EQ(adjusted[0], 0.03);
+  EXPECT_DOUBLE_EQ(adjusted[1], 0.06);
+  EXPECT_DOUBLE_EQ(adjusted[2], 0.06);
+  EXPECT_DOUBLE_EQ(adjusted[3], 0.02);
+}
+
+TEST(Holm, CapsAtOneKeepsTiesAndLeavesOneTestAlone) {
+  // 2 x 0.6 = 1.2 is capped at 1; the larger p is raised to it.
+  EXPECT_EQ(AdjustPValues({0.6, 0.9}, PAdjustment::kHolm),
+            (std::vector<double>{1.0, 1.0}));
+  // Tied smallest: 3 x 0.02 and 2 x 0.02 (raised to 0.06); 0.5 alone.
+  const std::vector<double> tied =
+      AdjustPValues({0.02, 0.5, 0.02}, PAdjustment::kHolm);
+  EXPECT_DOUBLE_EQ(tied[0], 0.06);
+  EXPECT_DOUBLE_EQ(tied[1], 0.5);
+  EXPECT_DOUBLE_EQ(tied[2], 0.06);
+  EXPECT_EQ(AdjustPValues({0.02}, PAdjustment::kHolm),
+            (std::vector<double>{0.02}));
+  EXPECT_TRUE(AdjustPValues({}, PAdjustment::kHolm).empty());
+  EXPECT_EQ(AdjustPValues({0.01, 0.04}, PAdjustment::kNone),
+            (std::vector<double>{0.01, 0.04}));
+}
+
 }  // namespace
 }  // namespace povbench
