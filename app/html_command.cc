@@ -28,7 +28,7 @@ const CommandSpec& HtmlCommandSpec() {
           "run with --trajectories (else maps show start and goal); "
           "reports/paper.json carries them compact (`trajectory_d2`). The "
           "address results.html#SCENARIO/PAIR/TRIAL/PLANNER opens that "
-          "episode.",
+          "episode. docs/results-page.md says what each part shows.",
       .options = {
           {.name = "out",
            .value_name = "results.html",

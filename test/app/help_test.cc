@@ -68,6 +68,17 @@ TEST(Help, RenderListsScaleAndFpsWithTheirDefaults) {
   EXPECT_THAT(help, HasSubstr("--tick T"));
 }
 
+// The page's p-value adjustment: its values, its default, where the page
+// is documented.
+TEST(Help, HtmlListsTheAdjustmentWithItsDefault) {
+  const std::string help = Flat(testing::RunPovbench("help html").out);
+  EXPECT_THAT(help, HasSubstr("[--adjust holm|none]"));
+  EXPECT_THAT(help, HasSubstr("--adjust holm|none the paired tests' p values: "
+                              "Holm-adjusted"));
+  EXPECT_THAT(help, HasSubstr("the page says which (default: holm)"));
+  EXPECT_THAT(help, HasSubstr("docs/results-page.md"));
+}
+
 TEST(Help, RunListsEveryOptionItAccepts) {
   const auto help = testing::RunPovbench("help run");
   // The options run's parser knows (its unknown-option error lists them):
