@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/fixed_text.h"
+#include "report/report.h"
 #include "test/app/chromium.h"
 #include "test/test_support.h"
 
@@ -173,18 +175,36 @@ TEST(HtmlPage, EverySuccessManyScenariosWithLongNames) {
               HasSubstr("all, nav-stack: 1.000 [0.936, 1.000], n 56"));
 }
 
+// With repeats each bar's interval is the report's pair bootstrap (its
+// summary's success_ci95 and ci95.spl), as the tooltips say.
 TEST(HtmlPage, MixedSuccessWithRepeats) {
   const std::string dir = testing::TempDir("page-repeats");
-  const auto report = WriteReport(Grid({"env1", "env2"}, kThree, 6, 3,
-                                       [](size_t s, size_t i, int p, int k) {
-                                         return (p + k + i + s) % 3 != 0;
-                                       }),
-                                  dir, "r");
+  const auto report =
+      WriteReport(Grid({"env1", "env2"}, kThree, 6, 3,
+                       [](size_t s, size_t i, int p, int k) {
+                         return (2 * p + 3 * k + 7 * i + 11 * s) % 5 > 1;
+                       }),
+                  dir, "r");
   const Page page = LoadPage(report, dir);
   ExpectSoundPage(page, 2 * 3 * 3);
   // With repeats the tests of record are the pair-level ones, adjusted.
   EXPECT_THAT(page.dom, HasSubstr("Permutation p (Holm)"));
   EXPECT_THAT(page.dom, HasSubstr(">Trials</th>"));
+  const auto tip = [](const SummaryRow& s, double v,
+                      std::pair<double, double> ci) {
+    return s.scenario + ", " + s.planner + ": " + Fixed(v, 3) + " [" +
+           Fixed(ci.first, 3) + ", " + Fixed(ci.second, 3) + "], n " +
+           std::to_string(s.n);
+  };
+  int wide = 0;
+  for (const SummaryRow& s : ReadReport(report).summary) {
+    ASSERT_EQ(s.repeats, 3);
+    EXPECT_THAT(page.dom, HasSubstr(tip(s, s.success_rate, s.success_ci95)));
+    EXPECT_THAT(page.dom,
+                HasSubstr(tip(s, s.Metric("spl"), s.metric_ci95.at("spl"))));
+    wide += s.success_ci95.second - s.success_ci95.first > 0.1;
+  }
+  EXPECT_GT(wide, 0);  // Not every pair alike: intervals with a width.
 }
 
 TEST(HtmlPage, MixedSuccessOneScenarioOnePlanner) {
