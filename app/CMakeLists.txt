@@ -19,6 +19,8 @@ add_library(povbench_app
   python_planners.cc
   progress.cc
   render_command.cc
+  render_replay.cc
+  render_video.cc
   run_command.cc
   table_command.cc
   table_options.cc

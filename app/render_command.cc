@@ -1,237 +1,33 @@
 #include <algorithm>
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
-#include <optional>
-#include <sstream>
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/plugins.h"
 #include "app/python_planners.h"
+#include "app/render_replay.h"
+#include "app/render_video.h"
 #include "common/input_error.h"
-#include "engine/prepared_scenario.h"
-#include "engine/report_replay.h"
-#include "render/label_image.h"
+#include "render/figure.h"
+#include "render/map_bounds.h"
 #include "render/map_render.h"
-#include "render/planning_render.h"
-#include "report/report.h"
+#include "render/offset_canvas.h"
+#include "render/planning_panel.h"
 #include "world/sim/shortest_path.h"
 
 namespace povbench {
 
 namespace {
 
-// The map's scale unless --scale says otherwise: a video's frame holds the
-// map beside the planners' images, so its map is drawn smaller.
 constexpr int kMapPixelsPerMetre = 20;
-constexpr int kVideoPixelsPerMetre = 16;
-
-struct EpisodeRef {
-  std::string scenario;
-  int pair = 0;
-  std::string planner;  // Empty: every planner.
-  int repeat = 0;       // The trial of the pair (--repeat).
-};
-
-EpisodeRef ParseEpisode(const CliArgs& args, bool need_planner) {
-  const auto text = args.Value("episode");
-  if (!text) {
-    args.Fail(
-        "--episode",
-        "is required (SCENARIO:PAIR[:PLANNER], as a report line names it)");
-  }
-  std::vector<std::string> parts;
-  std::stringstream in(*text);
-  std::string part;
-  while (std::getline(in, part, ':')) {
-    parts.push_back(part);
-  }
-  EpisodeRef ref;
-  if (parts.size() < 2 || parts.size() > 3 ||
-      (need_planner && parts.size() != 3)) {
-    args.Fail("--episode", std::string("expected SCENARIO:PAIR") +
-                               (need_planner ? ":PLANNER" : "[:PLANNER]") +
-                               ", got \"" + *text + "\"");
-  }
-  ref.scenario = parts[0];
-  char* end = nullptr;
-  ref.pair = static_cast<int>(std::strtol(parts[1].c_str(), &end, 10));
-  if (parts[1].empty() || *end != '\0') {
-    args.Fail("--episode",
-              "the pair must be a number, got \"" + parts[1] + "\"");
-  }
-  if (parts.size() == 3) {
-    ref.planner = parts[2];
-  }
-  ref.repeat = args.GetInt("repeat");
-  return ref;
-}
-
-// One planner's episode, run again, with what a render needs of it.
-struct Replay {
-  std::string planner;
-  EpisodeResult result;
-  std::vector<std::vector<uchar>> ticks;  // Encoded planning composites.
-  cv::Mat tick_image;                     // The asked-for tick, full size.
-  int tick_drawn = -1;                    // Which tick tick_image is.
-};
-
-// Draws the episodes of one pair of a report, run again (ReportReplay).
-class Renderer {
- public:
-  Renderer(const CliArgs& args, const std::string& report_file)
-      : report_file_(report_file),
-        registry_(
-            RegistryWithPlugins(args, {}, PythonSpecsOfReport(report_file))) {}
-
-  // Prepares the scenario of `ref` and checks the pair exists.
-  void Select(const EpisodeRef& ref) {
-    ref_ = ref;
-    replay_.emplace(ReadReport(report_file_), report_file_, registry_,
-                    ref.scenario, ref.pair, ref.repeat);
-  }
-
-  std::vector<const PlannerVariant*> Planners(const CliArgs& args) const {
-    return replay_->Variants(ref_.planner.empty()
-                                 ? args.List("planners")
-                                 : std::vector<std::string>{ref_.planner},
-                             "--planners");
-  }
-
-  // Runs the episode of `variant` again; records the ticks' planning
-  // images when `record_ticks`, and tick `wanted` in full.
-  Replay Run(const PlannerVariant& variant, bool record_ticks,
-             int wanted) const {
-    Replay replay;
-    replay.planner = variant.name;
-    TickCallback on_tick;
-    if (record_ticks || wanted >= 0) {
-      on_tick = [&](const TickView& t) {
-        // Every tick up to the wanted one is drawn, so that an episode
-        // that ends before it leaves its last tick (not its first).
-        const bool keep = record_ticks || (wanted >= 0 && t.tick <= wanted);
-        if (keep) {
-          Draw(variant.name, t, record_ticks, wanted, &replay);
-        }
-      };
-    }
-    replay.result = replay_->Run(variant, on_tick);
-    WarnIfDifferent(replay.result);
-    return replay;
-  }
-
-  cv::Mat Map(const std::vector<Replay>& replays, double until_s,
-              double pixels_per_metre) const {
-    std::vector<MapTrack> tracks;
-    for (size_t i = 0; i < replays.size(); ++i) {
-      MapTrack t;
-      const EpisodeResult& r = replays[i].result;
-      t.label = replays[i].planner + " (" + OutcomeName(r.outcome) + ")";
-      t.colour = TrackColour(static_cast<int>(i));
-      t.failed = !r.success() && until_s >= r.time_s;
-      for (const TrajectorySample& s : r.trajectory) {
-        if (s.t <= until_s) {
-          t.poses.emplace_back(s.x, s.y, s.yaw);
-        }
-      }
-      tracks.push_back(std::move(t));
-    }
-    MapStyle style;
-    style.pixels_per_metre = pixels_per_metre;
-    style.title = ref_.scenario + ", pair " + std::to_string(ref_.pair) +
-                  (ref_.repeat > 0 ? ", trial " + std::to_string(ref_.repeat)
-                                   : std::string()) +
-                  "  (t <= " + Seconds(std::min(until_s, LastTime(replays))) +
-                  ")";
-    const EpisodePair& p = replay_->pair();
-    return RenderMap(replay_->prepared().scenario, p.start, p.goal, tracks,
-                     style);
-  }
-
-  const PreparedScenario& prepared() const { return replay_->prepared(); }
-
- private:
-  static double LastTime(const std::vector<Replay>& replays) {
-    double t = 0.0;
-    for (const Replay& r : replays) {
-      t = std::max(t, r.result.time_s);
-    }
-    return t;
-  }
-
-  static std::string Seconds(double t) {
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.1f s", t);
-    return text;
-  }
-
-  // The planning image of tick `t`, titled, as tick_image (the wanted tick
-  // or the last before it) and, when recording, in the list of ticks.
-  static void Draw(const std::string& name, const TickView& t,
-                   bool record_ticks, int wanted, Replay* replay) {
-    cv::Mat image = RenderPlanningImage(t.frame ? t.frame->labels : cv::Mat(),
-                                        *t.observation, *t.trace);
-    // Top left of the camera's label view (the legend is below).
-    cv::putText(image, name + "  t = " + Seconds(t.time), {8, 22},
-                cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3,
-                cv::LINE_AA);
-    cv::putText(image, name + "  t = " + Seconds(t.time), {8, 22},
-                cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
-                cv::LINE_AA);
-    if (t.tick <= wanted || wanted < 0) {
-      replay->tick_image = image;
-      replay->tick_drawn = t.tick;
-    }
-    if (record_ticks) {
-      cv::Mat small;
-      cv::resize(image, small, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
-      replay->ticks.emplace_back();
-      cv::imencode(".jpg", small, replay->ticks.back());
-    }
-  }
-
-  void WarnIfDifferent(const EpisodeResult& replayed) const {
-    const auto recorded = replay_->RecordedOutcome(replayed.planner);
-    if (recorded && *recorded != replayed.outcome) {
-      std::fprintf(stderr,
-                   "povbench: warning: %s:%d:%s replays as %s, the report "
-                   "says %s (was it made by another version?)\n",
-                   replayed.scenario.c_str(), replayed.pair,
-                   replayed.planner.c_str(), OutcomeName(replayed.outcome),
-                   OutcomeName(*recorded));
-    }
-  }
-
-  std::string report_file_;
-  PlannerRegistry registry_;
-  EpisodeRef ref_;
-  std::optional<ReportReplay> replay_;
-};
-
-void Write(const std::string& path, const cv::Mat& image) {
-  const std::filesystem::path p(path);
-  std::error_code error;
-  if (p.has_parent_path()) {
-    std::filesystem::create_directories(p.parent_path(), error);
-  }
-  bool written = false;
-  try {
-    written = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {  // OpenCV's internals are no one's news.
-  }
-  if (!written) {
-    throw InputError(path, "", "cannot write image");
-  }
-}
 
 // Refuses an --out that cannot be written before any episode is replayed:
-// a directory, or an extension OpenCV cannot encode (for a video, one of
-// the containers its FFmpeg backend writes mp4v into).
+// a directory, or an extension no writer knows (for a video, one of the
+// containers OpenCV's FFmpeg backend writes H.264 into).
 void CheckOut(const CliArgs& args, const std::string& out, bool video) {
   std::error_code error;
   if (std::filesystem::is_directory(out, error)) {
@@ -240,18 +36,69 @@ void CheckOut(const CliArgs& args, const std::string& out, bool video) {
   const std::string ext = std::filesystem::path(out).extension().string();
   const bool known =
       video ? (ext == ".mp4" || ext == ".avi" || ext == ".mkv" || ext == ".mov")
-            : !ext.empty() && cv::haveImageWriter(out);
+            : FigureFormatOf(out).has_value();
   if (!known) {
-    args.Fail("--out",
-              "cannot write \"" + ext + "\" files; use " +
-                  (video ? ".mp4, .avi, .mkv or .mov" : ".png or .jpg"));
+    args.Fail("--out", "cannot write \"" + ext + "\" files; use " +
+                           (video ? std::string(".mp4, .avi, .mkv or .mov")
+                                  : FigureExtensions()));
   }
+}
+
+// Draws a figure of `size` in the format --out names and writes it.
+void WriteFigure(const std::string& out, cv::Size size,
+                 const std::function<void(Canvas&)>& draw) {
+  std::string bytes;
+  try {
+    bytes = DrawFigure(*FigureFormatOf(out), size, draw);
+  } catch (const std::runtime_error& e) {
+    throw InputError(out, "",
+                     std::string("cannot draw the figure: ") + e.what());
+  }
+  const std::filesystem::path p(out);
+  std::error_code error;
+  if (p.has_parent_path()) {
+    std::filesystem::create_directories(p.parent_path(), error);
+  }
+  std::ofstream file(out, std::ios::binary);
+  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  file.close();
+  if (!file) {
+    throw InputError(out, "", "cannot write the file");
+  }
+}
+
+void WriteMap(const std::string& out, const Scenario& scenario,
+              const Eigen::Vector3d& start, const Eigen::Vector2d& goal,
+              const std::vector<MapTrack>& tracks, const MapStyle& style) {
+  const auto metrics = FigureTextMetrics(*FigureFormatOf(out));
+  const MapFigure map(scenario, start, goal, tracks, style, *metrics);
+  WriteFigure(out, map.size(), [&](Canvas& canvas) { map.Draw(canvas); });
+}
+
+// --scale and --crop: the map's style.
+MapStyle MapStyleOf(const CliArgs& args, const Scenario& scenario,
+                    const Eigen::Vector3d& start, const Eigen::Vector2d& goal,
+                    const std::vector<MapTrack>& tracks) {
+  MapStyle style;
+  style.pixels_per_metre = args.Int("scale").value_or(kMapPixelsPerMetre);
+  if (style.pixels_per_metre <= 0) {
+    args.Fail("--scale", "must be > 0");
+  }
+  if (args.Has("crop")) {
+    style.view = DrawnBounds(scenario, start, goal, tracks);
+  }
+  return style;
 }
 
 int RenderScenario(const CliArgs& args, const std::string& out) {
   const Scenario scenario = LoadScenario(args.positional()[1]);
   Eigen::Vector3d start(0, 0, 0);
   Eigen::Vector2d goal(0, 0);
+  if (args.Has("crop") && !args.Has("pair")) {
+    args.Fail("--crop",
+              "needs --pair for a scenario (the start and goal are "
+              "what it crops to)");
+  }
   if (args.Has("pair")) {
     Scenario some = scenario;
     const int k = *args.Int("pair");
@@ -264,73 +111,100 @@ int RenderScenario(const CliArgs& args, const std::string& out) {
     start = pairs[k].start;
     goal = pairs[k].goal;
   }
-  MapStyle style;
-  style.pixels_per_metre = args.Int("scale").value_or(kMapPixelsPerMetre);
+  MapStyle style = MapStyleOf(args, scenario, start, goal, {});
   style.title =
       scenario.name +
       (args.Has("pair") ? ", pair " + *args.Value("pair") : std::string());
-  Write(out, RenderMap(scenario, start, goal, {}, style));
+  WriteMap(out, scenario, start, goal, {}, style);
   return 0;
 }
 
-// One frame of a video: the map at time t beside every planner's planning
-// image of that tick, stacked.
-cv::Mat VideoFrame(const Renderer& renderer, const std::vector<Replay>& replays,
-                   size_t t, double dt, double scale) {
-  cv::Mat map = renderer.Map(replays, t * dt, scale);
-  std::vector<cv::Mat> panels;
-  for (const Replay& r : replays) {
-    panels.push_back(cv::imdecode(r.ticks[std::min(t, r.ticks.size() - 1)],
-                                  cv::IMREAD_COLOR));
+int RenderMapOf(const CliArgs& args, const EpisodeReplays& replays,
+                const std::string& out) {
+  std::vector<Replay> runs;
+  double last = 0.0;
+  for (const PlannerVariant* v : replays.Planners(args)) {
+    runs.push_back(replays.Run(*v, false, -1));
+    last = std::max(last, runs.back().result.time_s);
   }
-  cv::Mat column;
-  cv::vconcat(panels, column);
-  // Both sides at the same height.
-  const int height = std::max(map.rows, column.rows);
-  cv::Mat frame(height, map.cols + column.cols, CV_8UC3,
-                cv::Scalar(255, 255, 255));
-  map.copyTo(frame(cv::Rect(0, 0, map.cols, map.rows)));
-  column.copyTo(frame(cv::Rect(map.cols, 0, column.cols, column.rows)));
-  return frame;
+  const Scenario& s = replays.prepared().scenario;
+  const std::vector<MapTrack> tracks = replays.Tracks(runs, 1e9);
+  MapStyle style =
+      MapStyleOf(args, s, replays.pair().start, replays.pair().goal, tracks);
+  style.title = replays.Title(last);
+  WriteMap(out, s, replays.pair().start, replays.pair().goal, tracks, style);
+  std::cout << "wrote " << out << "\n";
+  return 0;
 }
 
-// Writes the episode video; returns the number of frames.
-size_t WriteVideo(const Renderer& renderer, const std::vector<Replay>& replays,
-                  double scale, double dt, int fps, const std::string& out) {
-  size_t ticks = 0;
-  for (const Replay& r : replays) {
-    ticks = std::max(ticks, r.ticks.size());
+// A tick's figure: the map of the episode so far (the footprint where the
+// robot is) beside the tick's planning panel.
+int RenderTick(const CliArgs& args, const EpisodeReplays& replays,
+               const std::string& out) {
+  const int tick = args.GetInt("tick");
+  std::vector<Replay> runs = {
+      replays.Run(*replays.Planners(args).front(), false, tick)};
+  const Replay& replay = runs.front();
+  if (!replay.tick) {
+    throw InputError(out, "", "the episode has no tick to draw");
   }
-  cv::VideoWriter writer;
-  cv::Size size;
-  for (size_t t = 0; t < ticks; ++t) {
-    cv::Mat frame = VideoFrame(renderer, replays, t, dt, scale);
-    if (!writer.isOpened()) {
-      // H.264 (libx264 through OpenCV's FFmpeg backend) plays in browsers
-      // and on GitHub, and is several times smaller than MPEG-4 Part 2;
-      // its 4:2:0 chroma needs even sides.
-      size = cv::Size(frame.cols + frame.cols % 2, frame.rows + frame.rows % 2);
-      writer.open(out, cv::CAP_FFMPEG,
-                  cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
-      if (!writer.isOpened()) {
-        throw InputError(out, "",
-                         "cannot open an H.264 video writer (OpenCV's FFmpeg "
-                         "backend with libx264)");
-      }
-    }
-    if (frame.size() != size) {
-      // Every frame of the first one's size: pad, or (a frame that grew)
-      // keep its top left.
-      cv::Mat fitted(size, CV_8UC3, cv::Scalar(255, 255, 255));
-      const cv::Rect common(0, 0, std::min(size.width, frame.cols),
-                            std::min(size.height, frame.rows));
-      frame(common).copyTo(fitted(common));
-      frame = fitted;
-    }
-    writer.write(frame);
+  const Scenario& s = replays.prepared().scenario;
+  const std::vector<MapTrack> tracks = replays.Tracks(runs, replay.tick_time);
+  MapStyle style =
+      MapStyleOf(args, s, replays.pair().start, replays.pair().goal, tracks);
+  style.title = replays.Title(replay.tick_time);
+  const auto metrics = FigureTextMetrics(*FigureFormatOf(out));
+  const MapFigure map(s, replays.pair().start, replays.pair().goal, tracks,
+                      style, *metrics);
+  const PanelStyle panel{replay.planner + "  t = " + Seconds(replay.tick_time)};
+  const cv::Size panel_size = PlanningPanelSize(*replay.tick, panel);
+  const cv::Size size(map.size().width + panel_size.width,
+                      std::max(map.size().height, panel_size.height));
+  WriteFigure(out, size, [&](Canvas& canvas) {
+    map.Draw(canvas);
+    DrawPlanningPanel(
+        canvas,
+        cv::Rect2d(map.size().width, 0, panel_size.width, panel_size.height),
+        *replay.tick, panel);
+  });
+  if (replay.tick_drawn < tick) {
+    std::cerr << "povbench render: --tick " << tick
+              << " is past the episode's end; drew its last tick, "
+              << replay.tick_drawn << "\n";
   }
-  writer.release();
-  return ticks;
+  std::cout << "wrote " << out << " (tick " << replay.tick_drawn << ")\n";
+  return 0;
+}
+
+int RenderVideo(const CliArgs& args, const EpisodeReplays& replays,
+                const std::string& out) {
+  for (const char* option : {"scale", "crop"}) {
+    if (args.Has(option)) {
+      args.Fail(std::string("--") + option,
+                "is for map, tick and scenario: a video's map fills its "
+                "part of the 1920 x 1080 frame");
+    }
+  }
+  VideoOptions options;
+  options.quiet = args.Has("quiet");
+  std::vector<Replay> runs;
+  const auto planners = replays.Planners(args);
+  for (size_t i = 0; i < planners.size(); ++i) {
+    if (!options.quiet) {
+      std::cerr << "povbench render: replaying " << planners[i]->name << " ("
+                << i + 1 << "/" << planners.size() << ")\n";
+    }
+    runs.push_back(replays.Run(*planners[i], true, -1));
+  }
+  const double rate = replays.prepared().scenario.robot.control_rate;
+  options.fps = args.Int("fps").value_or(static_cast<int>(std::lround(rate)));
+  if (options.fps <= 0) {
+    args.Fail("--fps", "must be > 0");
+  }
+  const VideoFrames frames(replays, runs, options);
+  const size_t written = WriteVideo(frames, options, out);
+  std::cout << "wrote " << out << " (" << written << " frames)\n";
+  return 0;
 }
 
 }  // namespace
@@ -339,21 +213,29 @@ const CommandSpec& RenderCommandSpec() {
   static const CommandSpec spec{
       .name = "render",
       .usage =
-          {"render map R.json --episode SCENARIO:PAIR [--planners A,B] --out "
-           "FILE.png",
-           "render tick R.json --episode SCENARIO:PAIR:PLANNER --tick T --out "
-           "FILE.png",
+          {"render map R.json --episode SCENARIO:PAIR [--planners A,B] "
+           "[--crop] --out FILE.png|.svg|.pdf",
+           "render tick R.json --episode SCENARIO:PAIR:PLANNER --tick T "
+           "[--crop] --out FILE.png|.svg|.pdf",
            "render video R.json --episode SCENARIO:PAIR [--planners A,B] "
            "--out FILE.mp4",
-           "render scenario SCENARIO.json [--pair K] --out FILE.png"},
+           "render scenario SCENARIO.json [--pair K] --out FILE.png|.svg|.pdf"},
       .summary =
           "top-down maps with trajectories, the planning image of a "
-          "tick, episode videos (H.264), a scenario's map",
+          "tick, episode videos (H.264), a scenario's map; PNG, JPEG, SVG "
+          "or PDF",
       .details =
           "Episodes are run again from the report's echo of its suite (runs "
           "are deterministic), so a failed episode renders straight from "
           "the report line that names it (SCENARIO:PAIR:PLANNER); a warning "
-          "says when a replay ends otherwise than the report.",
+          "says when a replay ends otherwise than the report. The --out "
+          "extension picks the format: .png and .jpg are raster, .svg and "
+          ".pdf vector (shapes, trajectories, legends and text; camera "
+          "images embedded as raster; one pixel is one PDF point). A tick "
+          "is drawn beside the map of the episode so far. A video's frames "
+          "are 1920 x 1080: the map and every planner's panel (a planner "
+          "without a camera shows a top-down view of its laser scan or "
+          "the obstacles it was given).",
       .options = {
           {.name = "episode",
            .value_name = "SCENARIO:PAIR[:PLANNER]",
@@ -361,8 +243,8 @@ const CommandSpec& RenderCommandSpec() {
                    "for tick)"},
           {.name = "out",
            .value_name = "FILE",
-           .help = "the image (.png, .jpg) or video (.mp4) to write "
-                   "(required)"},
+           .help = "the picture (.png, .jpg, .svg, .pdf) or video (.mp4, "
+                   ".avi, .mkv, .mov) to write (required)"},
           {.name = "planners",
            .value_name = "A,B",
            .default_text = "every variant of the report",
@@ -377,9 +259,15 @@ const CommandSpec& RenderCommandSpec() {
            .help = "the trial of the pair (reports with repeats)"},
           {.name = "scale",
            .value_name = "PX",
-           .default_text = std::to_string(kMapPixelsPerMetre) + ", " +
-                           std::to_string(kVideoPixelsPerMetre) + " for video",
-           .help = "pixels per metre of the map"},
+           .default_text = std::to_string(kMapPixelsPerMetre),
+           .help = "pixels per metre of the map (map, tick, scenario; a "
+                   "video's map fills its part of the frame); text and "
+                   "lines grow with it"},
+          {.name = "crop",
+           .takes_value = false,
+           .help = "draw only the part of the arena around the "
+                   "trajectories, the start and the goal, with 1.5 m of "
+                   "margin (map, tick; scenario with --pair)"},
           {.name = "fps",
            .value_name = "N",
            .default_text = "the control rate, 10: real time",
@@ -388,6 +276,9 @@ const CommandSpec& RenderCommandSpec() {
            .value_name = "K",
            .default_text = "none: no start or goal",
            .help = "the pair whose start and goal are drawn (scenario)"},
+          {.name = "quiet",
+           .takes_value = false,
+           .help = "no progress on stderr (video)"},
           PluginOption(),
           PythonOption(),
       }};
@@ -401,6 +292,11 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
   }
   const std::string what = args.positional()[0];
   const std::string out = *args.Value("out");
+  if (what != "map" && what != "tick" && what != "video" &&
+      what != "scenario") {
+    args.FailUsage("unknown render \"" + what +
+                   "\" (known: map, tick, video, scenario)");
+  }
   CheckOut(args, out, what == "video");
   if (args.GetInt("tick") < 0) {
     args.Fail("--tick", "must be >= 0");
@@ -408,49 +304,15 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
   if (what == "scenario") {
     return RenderScenario(args, out);
   }
-  if (what != "map" && what != "tick" && what != "video") {
-    args.FailUsage("unknown render \"" + what +
-                   "\" (known: map, tick, video, "
-                   "scenario)");
-  }
-  Renderer renderer(args, args.positional()[1]);
-  const EpisodeRef ref = ParseEpisode(args, what == "tick");
-  renderer.Select(ref);
-  const double scale = args.Int("scale").value_or(
-      what == "video" ? kVideoPixelsPerMetre : kMapPixelsPerMetre);
+  EpisodeReplays replays(args, args.positional()[1]);
+  replays.Select(ParseEpisode(args, what == "tick"));
   if (what == "map") {
-    std::vector<Replay> replays;
-    for (const PlannerVariant* v : renderer.Planners(args)) {
-      replays.push_back(renderer.Run(*v, false, -1));
-    }
-    Write(out, renderer.Map(replays, 1e9, scale));
-    std::cout << "wrote " << out << "\n";
-    return 0;
+    return RenderMapOf(args, replays, out);
   }
   if (what == "tick") {
-    const int tick = args.GetInt("tick");
-    const Replay replay =
-        renderer.Run(*renderer.Planners(args).front(), false, tick);
-    Write(out, replay.tick_image);
-    if (replay.tick_drawn < tick) {
-      std::cerr << "povbench render: --tick " << tick
-                << " is past the episode's end; drew its last tick, "
-                << replay.tick_drawn << "\n";
-    }
-    std::cout << "wrote " << out << " (tick " << replay.tick_drawn << ")\n";
-    return 0;
+    return RenderTick(args, replays, out);
   }
-  // Video: every planner's planning images stacked beside the map.
-  std::vector<Replay> replays;
-  for (const PlannerVariant* v : renderer.Planners(args)) {
-    replays.push_back(renderer.Run(*v, true, -1));
-  }
-  const double dt = 1.0 / renderer.prepared().scenario.robot.control_rate;
-  const int fps =
-      args.Int("fps").value_or(static_cast<int>(std::lround(1.0 / dt)));
-  const size_t frames = WriteVideo(renderer, replays, scale, dt, fps, out);
-  std::cout << "wrote " << out << " (" << frames << " frames)\n";
-  return 0;
+  return RenderVideo(args, replays, out);
 }
 
 }  // namespace povbench

@@ -7,12 +7,9 @@
 
 namespace povbench {
 
-// The planning image of one tick, side by side with the camera's label
-// view: the planner's own image (POVNav's navigability image) or the mask,
-// with the trace drawn over it (horizon, POG, Pareto set, HOG, path and
-// safe boundaries for POVNav; candidate arcs by score for i-DWA, projected
-// into the image with the calibration), its scalars with their units
-// (counts as integers), and under both a legend naming every mark. BGR.
+// The planning panel of one tick (render/planning_panel.h) at its natural
+// size, as a BGR image: the label view beside the planner's image with the
+// trace over it, and the legend under both.
 cv::Mat RenderPlanningImage(const cv::Mat& labels, const Observation& obs,
                             const PlannerTrace& trace);
 

@@ -50,9 +50,9 @@ TEST(Render, MapHasTheSizeAndTheColoursAtKnownPlaces) {
   EXPECT_EQ(At(map, MapPixel(s, style, {18.0, 8.0})), cv::Vec3b(0, 0, 220));
   EXPECT_EQ(At(map, MapPixel(s, style, {12.0, 4.0})), ClassBgr("tree"));
   EXPECT_EQ(At(map, MapPixel(s, style, {6.0, 7.0})), ClassBgr("rock"));
-  const cv::Scalar track_colour = TrackColour(0);
+  const Rgb track_colour = TrackColour(0);
   EXPECT_EQ(At(map, MapPixel(s, style, {5.0, 2.0})),
-            cv::Vec3b(track_colour[0], track_colour[1], track_colour[2]));
+            cv::Vec3b(track_colour.b, track_colour.g, track_colour.r));
   const cv::Vec3b ground = At(map, MapPixel(s, style, {15.0, 2.0}));
   EXPECT_GT(ground[1], ground[0]);  // Greenish.
 }
