@@ -156,16 +156,21 @@ int RenderTick(const CliArgs& args, const EpisodeReplays& replays,
   const auto metrics = FigureTextMetrics(*FigureFormatOf(out));
   const MapFigure map(s, replays.pair().start, replays.pair().goal, tracks,
                       style, *metrics);
-  const PanelStyle panel{replay.planner + "  t = " + Seconds(replay.tick_time)};
-  const cv::Size panel_size = PlanningPanelSize(*replay.tick, panel);
-  const cv::Size size(map.size().width + panel_size.width,
-                      std::max(map.size().height, panel_size.height));
+  // The panel as tall as the map when the map is the taller (its images
+  // and text scaled alike), at its natural size otherwise.
+  PanelStyle panel{replay.planner + "  t = " + Seconds(replay.tick_time)};
+  const cv::Size natural = PlanningPanelSize(*replay.tick, panel, *metrics);
+  const double r =
+      std::max(1.0, static_cast<double>(map.size().height) / natural.height);
+  panel.text_size *= r;
+  const cv::Rect2d where(map.size().width, 0, std::round(natural.width * r),
+                         std::round(natural.height * r));
+  const cv::Size size(
+      map.size().width + static_cast<int>(where.width),
+      std::max(map.size().height, static_cast<int>(where.height)));
   WriteFigure(out, size, [&](Canvas& canvas) {
     map.Draw(canvas);
-    DrawPlanningPanel(
-        canvas,
-        cv::Rect2d(map.size().width, 0, panel_size.width, panel_size.height),
-        *replay.tick, panel);
+    DrawPlanningPanel(canvas, where, *replay.tick, panel);
   });
   if (replay.tick_drawn < tick) {
     std::cerr << "povbench render: --tick " << tick

@@ -75,8 +75,9 @@ VideoFrames::VideoFrames(const EpisodeReplays& replays,
   const PanelStyle panel{"", options.text_size};
   const PlanningSnapshot& first = runs.front().ticks.front();
   const FrameLayout layout = LayOutFrame(
-      options.frame, map, PlanningPanelSize(first, panel, false),
-      PlanningPanelSize(first, panel, true), static_cast<int>(runs.size()));
+      options.frame, map, PlanningPanelSize(first, panel, metrics, false),
+      PlanningPanelSize(first, panel, metrics, true),
+      static_cast<int>(runs.size()));
   map_box_ = layout.map;
   panels_ = layout.panels;
   pixels_per_metre_ =

@@ -12,8 +12,9 @@ namespace povbench {
 struct VideoOptions {
   cv::Size frame{1920, 1080};  // Even sides: H.264's 4:2:0 chroma.
   int fps = 10;
-  // Video text is this large at least, so that it reads at 1080p.
-  double text_size = 18.0;
+  // The panels' text, px: what reads at 1080p (the map's grows with its
+  // size, render/map_style.h).
+  double text_size = 16.0;
   bool quiet = false;  // No progress on stderr.
 };
 

@@ -1,5 +1,7 @@
 #include "render/map_legend.h"
 
+#include <algorithm>
+
 namespace povbench {
 
 namespace {
@@ -62,8 +64,20 @@ void DrawMark(Canvas& canvas, const LegendItem& item, const cv::Point2d& at,
 
 }  // namespace
 
+double MapLegend::WidestItem(const Scenario& s,
+                             const std::vector<MapTrack>& tracks,
+                             const MapGeometry& g, const TextMetrics& metrics) {
+  double widest = 0.0;
+  for (const LegendItem& item : Items(s, tracks)) {
+    widest = std::max(widest, kMarkWidth * g.unit +
+                                  metrics.TextWidth(item.label, g.text_size));
+  }
+  return widest;
+}
+
 MapLegend MapLegend::Of(const Scenario& s, const std::vector<MapTrack>& tracks,
-                        const MapGeometry& g, const TextMetrics& metrics) {
+                        const MapGeometry& g, int width,
+                        const TextMetrics& metrics) {
   const double u = g.unit;
   MapLegend legend;
   legend.items = Items(s, tracks);
@@ -74,14 +88,14 @@ MapLegend MapLegend::Of(const Scenario& s, const std::vector<MapTrack>& tracks,
   double x = first_x;
   int line = 0;
   for (const LegendItem& item : legend.items) {
-    const double width = (kMarkWidth + kItemGap) * u +
-                         metrics.TextWidth(item.label, g.text_size);
-    if (x > g.margin && x + width > g.width) {
+    const double item_width = (kMarkWidth + kItemGap) * u +
+                              metrics.TextWidth(item.label, g.text_size);
+    if (x > g.margin && x + item_width > width) {
       x = g.margin;
       ++line;
     }
     legend.at.emplace_back(x, line * legend.line_height);
-    x += width;
+    x += item_width;
   }
   legend.extra_lines = line;
   return legend;

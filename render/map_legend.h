@@ -27,11 +27,16 @@ struct MapLegend {
   int extra_lines = 0;  // Lines below the bar's.
   double line_height = 20.0;
 
-  // Lays the legend of `scenario` and `tracks` out for a map of `g`, its
-  // text measured by `metrics`.
+  // Lays the legend of `scenario` and `tracks` out for a map of `g`
+  // `width` px wide, its text measured by `metrics`.
   static MapLegend Of(const Scenario& scenario,
                       const std::vector<MapTrack>& tracks, const MapGeometry& g,
-                      const TextMetrics& metrics);
+                      int width, const TextMetrics& metrics);
+
+  // The widest entry, mark and label, in px.
+  static double WidestItem(const Scenario& scenario,
+                           const std::vector<MapTrack>& tracks,
+                           const MapGeometry& g, const TextMetrics& metrics);
 };
 
 // The 5 m scale bar and the legend, in the bottom margin of a map of `g`.

@@ -1,5 +1,6 @@
 #include "render/map_render.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/palette.h"
@@ -17,6 +18,7 @@ constexpr double kStartRadius = 7.0;
 constexpr double kTrackWidth = 2.0;
 constexpr double kCross = 7.0;        // Half the failed end's cross.
 constexpr double kHeadingTick = 0.8;  // m
+constexpr double kTitleSize = 15.0;
 
 Rgb ClassColour(const ClassSet& classes, uint8_t id, double lighten = 0.0) {
   const auto rgb = classes.Rgb(id);
@@ -56,12 +58,22 @@ MapFigure::MapFigure(const Scenario& s, const Eigen::Vector3d& start,
       tracks_(std::move(tracks)),
       style_(style),
       geometry_(MapGeometryOf(s, style)),
-      legend_(MapLegend::Of(s, tracks_, geometry_, metrics)) {}
+      width_(Width(s, tracks_, style, geometry_, metrics)),
+      legend_(MapLegend::Of(s, tracks_, geometry_, width_, metrics)) {}
+
+int MapFigure::Width(const Scenario& s, const std::vector<MapTrack>& tracks,
+                     const MapStyle& style, const MapGeometry& g,
+                     const TextMetrics& metrics) {
+  const double title = metrics.TextWidth(style.title, kTitleSize * g.unit);
+  const double item = MapLegend::WidestItem(s, tracks, g, metrics);
+  return std::max(g.width, static_cast<int>(std::ceil(std::max(title, item) +
+                                                      2.0 * g.margin)));
+}
 
 cv::Size MapFigure::size() const {
-  return {geometry_.width, geometry_.arena_height +
-                               static_cast<int>(std::lround(
-                                   legend_.extra_lines * legend_.line_height))};
+  return {width_, geometry_.arena_height +
+                      static_cast<int>(std::lround(legend_.extra_lines *
+                                                   legend_.line_height))};
 }
 
 std::vector<cv::Point2d> MapFigure::Pixels(
@@ -199,7 +211,7 @@ void MapFigure::Draw(Canvas& canvas) const {
   DrawScaleBarAndLegend(canvas, g, legend_);
   if (!style_.title.empty()) {
     canvas.Text({static_cast<double>(g.margin), g.margin - 10.0 * g.unit},
-                style_.title, {15.0 * g.unit, {0, 0, 0}});
+                style_.title, {kTitleSize * g.unit, {0, 0, 0}});
   }
 }
 

@@ -40,12 +40,19 @@ class MapFigure {
       const std::vector<Eigen::Vector2d>& world) const;
   bool InView(const ShapeDrawing& drawing) const;
 
+  // The map's width: its view's, or more for a title or a legend entry
+  // wider than a narrow (cropped) view.
+  static int Width(const Scenario& s, const std::vector<MapTrack>& tracks,
+                   const MapStyle& style, const MapGeometry& g,
+                   const TextMetrics& metrics);
+
   const Scenario& scenario_;
   Eigen::Vector3d start_;
   Eigen::Vector2d goal_;
   std::vector<MapTrack> tracks_;
   MapStyle style_;
   MapGeometry geometry_;
+  int width_ = 0;
   MapLegend legend_;
 };
 

@@ -17,8 +17,9 @@ namespace {
 constexpr double kSmallestText = 13.5;
 // px at the smallest text (unit 1).
 constexpr double kRowHeight = 20.0;
-constexpr double kEntryWidth = 260.0;
-constexpr int kMinRows = 3;  // Panels of one episode keep one layout.
+constexpr double kMarkWidth = 24.0;  // The mark and the gap after it.
+constexpr double kEntryGap = 16.0;   // After a name.
+constexpr int kMinRows = 3;          // Panels of one episode keep one layout.
 const Rgb kLegendBackground{30, 30, 30};
 const Rgb kWhite{255, 255, 255};
 
@@ -38,11 +39,28 @@ std::vector<TraceLegendEntry> Entries(const PlanningSnapshot& s) {
   return entries;
 }
 
-int LegendRows(size_t entries, double width, double unit) {
-  const int per_row =
-      std::max(1, static_cast<int>(width / (kEntryWidth * unit)));
+double LegendTextSize(double text_size) {
+  return text_size * 0.42 / 0.45;
+}
+
+// Entries a row holds: as many columns as the longest name allows.
+int PerRow(const std::vector<TraceLegendEntry>& entries, double width,
+           double text_size, const TextMetrics& metrics) {
+  const double u = text_size / kSmallestText;
+  double widest = 0.0;
+  for (const TraceLegendEntry& e : entries) {
+    widest =
+        std::max(widest, metrics.TextWidth(e.name, LegendTextSize(text_size)));
+  }
+  const double column = (8.0 + kMarkWidth + kEntryGap) * u + widest;
+  return std::max(1, static_cast<int>(width / column));
+}
+
+int LegendRows(const std::vector<TraceLegendEntry>& entries, double width,
+               double text_size, const TextMetrics& metrics) {
+  const size_t per_row = PerRow(entries, width, text_size, metrics);
   return std::max(kMinRows,
-                  static_cast<int>((entries + per_row - 1) / per_row));
+                  static_cast<int>((entries.size() + per_row - 1) / per_row));
 }
 
 double LegendHeight(int rows, double unit) {
@@ -111,8 +129,7 @@ void DrawLegend(Canvas& canvas, const cv::Rect2d& strip,
                 double text_size) {
   const double u = text_size / kSmallestText;
   canvas.FillRect(strip, kLegendBackground);
-  const int per_row =
-      std::max(1, static_cast<int>(strip.width / (kEntryWidth * u)));
+  const int per_row = PerRow(entries, strip.width, text_size, canvas);
   const double column = strip.width / per_row;
   for (size_t i = 0; i < entries.size(); ++i) {
     const double x = strip.x + 8.0 * u + (i % per_row) * column;
@@ -124,8 +141,8 @@ void DrawLegend(Canvas& canvas, const cv::Rect2d& strip,
     } else {
       canvas.Disc(mark + cv::Point2d(9.0 * u, 0.0), 5.0 * u, entries[i].colour);
     }
-    canvas.Text({x + 24.0 * u, y}, entries[i].name,
-                {text_size * 0.42 / 0.45, kWhite});
+    canvas.Text({x + kMarkWidth * u, y}, entries[i].name,
+                {LegendTextSize(text_size), kWhite});
   }
 }
 
@@ -149,7 +166,9 @@ void DrawImages(Canvas& canvas, const cv::Rect2d& area,
   const double u = text_size / kSmallestText;
   if (!s.has_camera()) {
     DrawBodyView(canvas, left | right, s, u);
-    DrawTraceText(canvas, left.tl(), s.trace(), text_size);
+    // Under the panel's title, which sits over the top left.
+    DrawTraceText(canvas, left.tl() + cv::Point2d(0.0, 24.0 * u), s.trace(),
+                  text_size);
     return;
   }
   const cv::Mat labels = s.labels();
@@ -166,12 +185,13 @@ void DrawImages(Canvas& canvas, const cv::Rect2d& area,
 }  // namespace
 
 cv::Size PlanningPanelSize(const PlanningSnapshot& s, const PanelStyle& style,
-                           bool stacked) {
+                           const TextMetrics& metrics, bool stacked) {
   const double u = style.text_size / kSmallestText;
   const cv::Size image = s.image_size();
   const cv::Size images = stacked ? cv::Size(image.width, 2 * image.height)
                                   : cv::Size(2 * image.width, image.height);
-  const int rows = LegendRows(Entries(s).size(), images.width, u);
+  const int rows =
+      LegendRows(Entries(s), images.width, style.text_size, metrics);
   return {images.width,
           images.height + static_cast<int>(std::lround(LegendHeight(rows, u)))};
 }
@@ -180,8 +200,8 @@ void DrawPlanningPanel(Canvas& canvas, const cv::Rect2d& where,
                        const PlanningSnapshot& s, const PanelStyle& style) {
   const double u = style.text_size / kSmallestText;
   const std::vector<TraceLegendEntry> entries = Entries(s);
-  const double legend_h =
-      LegendHeight(LegendRows(entries.size(), where.width, u), u);
+  const double legend_h = LegendHeight(
+      LegendRows(entries, where.width, style.text_size, canvas), u);
   const cv::Rect2d images(where.x, where.y, where.width,
                           std::max(1.0, where.height - legend_h));
   canvas.FillRect(images, kLegendBackground);

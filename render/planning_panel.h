@@ -19,9 +19,9 @@ struct PanelStyle {
 
 // The natural size of a tick's panel: two camera images side by side (or
 // `stacked`, one above the other) and a legend strip of at least three
-// rows under them.
+// rows under them, its text measured by `metrics` (a canvas's kind).
 cv::Size PlanningPanelSize(const PlanningSnapshot& snapshot,
-                           const PanelStyle& style = PanelStyle(),
+                           const PanelStyle& style, const TextMetrics& metrics,
                            bool stacked = false);
 
 // The planning panel of one tick in `where`: with a camera, its label

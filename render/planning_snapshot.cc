@@ -70,16 +70,19 @@ PlannerTrace InImage(const PlannerTrace& trace, const CameraModel& camera) {
 PlanningSnapshot::PlanningSnapshot(const cv::Mat& labels,
                                    const Observation& obs,
                                    const PlannerTrace& trace)
-    : has_camera_(!labels.empty() || obs.camera != nullptr),
-      image_size_(!labels.empty() ? labels.size()
-                  : obs.camera != nullptr
-                      ? cv::Size(obs.camera->width(), obs.camera->height())
-                      : cv::Size(640, 480)),
-      labels_png_(Png(labels)),
+    : labels_png_(Png(labels)),
       base_png_(Png(!trace.image.empty() ? trace.image : obs.mask)),
-      trace_(obs.camera != nullptr ? InImage(trace, *obs.camera) : trace),
       robot_(obs.robot),
       goal_body_(obs.goal_body) {
+  // A planner that looks at no image (a full-knowledge or a laser planner
+  // is handed the camera's model all the same) gets the top-down view.
+  has_camera_ = !labels_png_.empty() || !base_png_.empty();
+  image_size_ = !labels.empty() ? labels.size()
+                : obs.camera != nullptr
+                    ? cv::Size(obs.camera->width(), obs.camera->height())
+                    : cv::Size(640, 480);
+  trace_ = has_camera_ && obs.camera != nullptr ? InImage(trace, *obs.camera)
+                                                : trace;
   trace_.image.release();
   if (obs.scan != nullptr) {
     scan_ = *obs.scan;

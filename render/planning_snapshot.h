@@ -20,13 +20,14 @@ namespace povbench {
 class PlanningSnapshot {
  public:
   // `labels`: the camera's label view (CV_8U class ids), empty when the
-  // planner needs no camera. Marks of the trace in the body frame are
-  // projected into the image through the camera's calibration now (those
-  // behind it dropped); without a camera they stay in the body frame, for
-  // the top-down view.
+  // planner needs no camera. A planner with an image (labels, the mask or
+  // its own) has its trace's body-frame marks projected into it through
+  // the camera's calibration now (those behind it dropped); one without
+  // keeps them in the body frame, for the top-down view.
   PlanningSnapshot(const cv::Mat& labels, const Observation& obs,
                    const PlannerTrace& trace);
 
+  // Whether the planner saw an image (else: the top-down view).
   bool has_camera() const { return has_camera_; }
   // The camera image's size (640 x 480 without a camera).
   cv::Size image_size() const { return image_size_; }
