@@ -44,6 +44,18 @@ if(POVBENCH_BUILD_TESTS)
   povbench_test_binary(povbench-engine-tests engine)
   povbench_test_binary(povbench-render-tests render povbench_render)
   povbench_test_binary(povbench-app-tests app povbench_app)
+  # Mozilla's PDF.js (Debian's libjs-pdf, which scripts/setup installs):
+  # headless Chromium has no PDF viewer, so the vector render test draws
+  # the PDFs it writes with PDF.js in the browser.
+  find_path(POVBENCH_PDFJS_DIR pdf.js PATHS /usr/share/javascript/pdf/build
+    NO_DEFAULT_PATH)
+  if(NOT POVBENCH_PDFJS_DIR)
+    message(WARNING "PDF.js not found (apt-get install libjs-pdf): the PDF "
+      "render test will fail")
+    set(POVBENCH_PDFJS_DIR /usr/share/javascript/pdf/build)
+  endif()
+  target_compile_definitions(povbench-app-tests PRIVATE
+    POVBENCH_PDFJS_DIR="${POVBENCH_PDFJS_DIR}")
   # Bad inputs and misbehaving planners (docs/reliability.md): plugins that
   # crash, hang, exit or exhaust memory on purpose, and one whose planner
   # list is NULL.

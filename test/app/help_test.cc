@@ -59,13 +59,17 @@ std::string Flat(const std::string& text) {
   return out;
 }
 
-TEST(Help, RenderListsScaleAndFpsWithTheirDefaults) {
+TEST(Help, RenderListsScaleCropFpsAndTheFormats) {
   const std::string help = Flat(testing::RunPovbench("help render").out);
-  EXPECT_THAT(help, HasSubstr("--scale PX pixels per metre of the map "
-                              "(default: 20, 16 for video)"));
+  EXPECT_THAT(help, HasSubstr("--scale PX pixels per metre of the map"));
+  EXPECT_THAT(help, HasSubstr("(default: 20)"));
+  EXPECT_THAT(help, HasSubstr("--crop draw only the part of the arena"));
   EXPECT_THAT(help, HasSubstr("--fps N video frames per second"));
   EXPECT_THAT(help, HasSubstr("(default: the control rate, 10: real time)"));
   EXPECT_THAT(help, HasSubstr("--tick T"));
+  EXPECT_THAT(help, HasSubstr("--quiet no progress on stderr"));
+  EXPECT_THAT(help, HasSubstr("(.png, .jpg, .svg, .pdf)"));
+  EXPECT_THAT(help, HasSubstr("--out FILE.png|.svg|.pdf"));
 }
 
 TEST(Help, RunListsEveryOptionItAccepts) {
