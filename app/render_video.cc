@@ -73,11 +73,15 @@ VideoFrames::VideoFrames(const EpisodeReplays& replays,
                                  tracks, style, metrics)
                            .size();
   const PanelStyle panel{"", options.text_size};
-  const PlanningSnapshot& first = runs.front().ticks.front();
+  // Each panel as its planner's first tick draws it (a laser planner's
+  // top-down view and a camera planner's two images want other cells).
   const FrameLayout layout = LayOutFrame(
-      options.frame, map, PlanningPanelSize(first, panel, metrics, false),
-      PlanningPanelSize(first, panel, metrics, true),
-      static_cast<int>(runs.size()));
+      options.frame, map, static_cast<int>(runs.size()),
+      [&](int i, cv::Size2d cell) {
+        return runs[i].ticks.empty() ? 0.0
+                                     : PlanningImagesArea(runs[i].ticks.front(),
+                                                          cell, panel, metrics);
+      });
   map_box_ = layout.map;
   panels_ = layout.panels;
   pixels_per_metre_ =

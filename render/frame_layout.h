@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -14,12 +15,15 @@ struct FrameLayout {
 };
 
 // Lays out a frame of `frame` px for a map of `map`'s aspect and `count`
-// panels, each shown in one of two arrangements (`side`: its images side
-// by side, `stacked`: one above the other; a panel is drawn in whichever
-// fits its cell larger): of every split of the width and every grid of
-// cells, the one whose map and panels cover the most of the frame, so
-// that no part of it stays empty that a larger panel could fill.
-FrameLayout LayOutFrame(cv::Size frame, cv::Size2d map, cv::Size2d side,
-                        cv::Size2d stacked, int count);
+// panels, the panels in rows of equal cells (the last row's cells share
+// its width). Of every split of the width and every number of columns it
+// takes the one where the map's area times the panels' shown area
+// (`shown(i, cell)`: the area panel i's pictures get in a cell of that
+// size) is largest: the map gets about as much of the frame as the
+// panels together, and no part stays empty that a larger panel could
+// fill.
+FrameLayout LayOutFrame(
+    cv::Size frame, cv::Size2d map, int count,
+    const std::function<double(int panel, cv::Size2d cell)>& shown);
 
 }  // namespace povbench

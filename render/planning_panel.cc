@@ -107,10 +107,13 @@ void DrawImageTrace(Canvas& canvas, const cv::Rect2d& where, cv::Size image,
   canvas.ResetClip();
 }
 
-// The notes and scalars, top left of the planner's image.
-void DrawTraceText(Canvas& canvas, const cv::Point2d& top_left,
-                   const PlannerTrace& trace, double text_size) {
+// The notes and scalars, top left of the planner's image, within `area`
+// (the panel's images: a small panel cuts them at its edge).
+void DrawTraceText(Canvas& canvas, const cv::Rect2d& area,
+                   const cv::Point2d& top_left, const PlannerTrace& trace,
+                   double text_size) {
   const double u = text_size / kSmallestText;
+  canvas.Clip(area);
   double y = top_left.y + 18.0 * u;
   for (const auto& [key, value] : trace.notes) {
     canvas.Text({top_left.x + 8.0 * u, y}, key + ": " + value,
@@ -122,6 +125,7 @@ void DrawTraceText(Canvas& canvas, const cv::Point2d& top_left,
                 {text_size, kWhite, Rgb{0, 0, 0}});
     y += 16.0 * u;
   }
+  canvas.ResetClip();
 }
 
 void DrawLegend(Canvas& canvas, const cv::Rect2d& strip,
@@ -131,6 +135,9 @@ void DrawLegend(Canvas& canvas, const cv::Rect2d& strip,
   canvas.FillRect(strip, kLegendBackground);
   const int per_row = PerRow(entries, strip.width, text_size, canvas);
   const double column = strip.width / per_row;
+  // A name longer than a narrow panel is cut at its edge, not drawn over
+  // its neighbour.
+  canvas.Clip(strip);
   for (size_t i = 0; i < entries.size(); ++i) {
     const double x = strip.x + 8.0 * u + (i % per_row) * column;
     const double y = strip.y + (14.0 + (i / per_row) * kRowHeight) * u;
@@ -144,31 +151,51 @@ void DrawLegend(Canvas& canvas, const cv::Rect2d& strip,
     canvas.Text({x + kMarkWidth * u, y}, entries[i].name,
                 {LegendTextSize(text_size), kWhite});
   }
+  canvas.ResetClip();
 }
 
-// The two images (or the top-down view) in `area`, their aspect kept:
-// side by side or stacked, whichever is larger.
-void DrawImages(Canvas& canvas, const cv::Rect2d& area,
-                const PlanningSnapshot& s, double text_size) {
-  const cv::Size image = s.image_size();
+// Where the two images go in `area`, their aspect kept: side by side or
+// stacked, whichever is larger, centred.
+struct ImagePlaces {
+  cv::Rect2d left, right;
+};
+
+ImagePlaces PlaceImages(const cv::Rect2d& area, cv::Size image) {
   const double side =
       std::min(area.width / (2.0 * image.width), area.height / image.height);
   const double stacked =
       std::min(area.width / image.width, area.height / (2.0 * image.height));
-  const double k = std::max(side, stacked);
+  const double k = std::max(0.0, std::max(side, stacked));
   const cv::Size2d shown(image.width * k, image.height * k);
   const cv::Point2d step = side >= stacked ? cv::Point2d(shown.width, 0.0)
                                            : cv::Point2d(0.0, shown.height);
   const cv::Point2d at(area.x + 0.5 * (area.width - shown.width - step.x),
                        area.y + 0.5 * (area.height - shown.height - step.y));
-  const cv::Rect2d left(at, shown);
-  const cv::Rect2d right(at + step, shown);
+  return {cv::Rect2d(at, shown), cv::Rect2d(at + step, shown)};
+}
+
+// The images' part of a panel in `where`: what the legend leaves.
+cv::Rect2d ImagesArea(const cv::Rect2d& where,
+                      const std::vector<TraceLegendEntry>& entries,
+                      double text_size, const TextMetrics& metrics) {
+  const double legend_h =
+      LegendHeight(LegendRows(entries, where.width, text_size, metrics),
+                   text_size / kSmallestText);
+  return {where.x, where.y, where.width,
+          std::max(1.0, where.height - legend_h)};
+}
+
+// The two images (or the top-down view) in `area`.
+void DrawImages(Canvas& canvas, const cv::Rect2d& area,
+                const PlanningSnapshot& s, double text_size) {
+  const cv::Size image = s.image_size();
+  const auto [left, right] = PlaceImages(area, image);
   const double u = text_size / kSmallestText;
   if (!s.has_camera()) {
     DrawBodyView(canvas, left | right, s, u);
     // Under the panel's title, which sits over the top left.
-    DrawTraceText(canvas, left.tl() + cv::Point2d(0.0, 24.0 * u), s.trace(),
-                  text_size);
+    DrawTraceText(canvas, area, left.tl() + cv::Point2d(0.0, 24.0 * u),
+                  s.trace(), text_size);
     return;
   }
   const cv::Mat labels = s.labels();
@@ -179,7 +206,7 @@ void DrawImages(Canvas& canvas, const cv::Rect2d& area,
   }
   canvas.Image(Shaded(s.base(), image), right);
   DrawImageTrace(canvas, right, image, s.trace());
-  DrawTraceText(canvas, right.tl(), s.trace(), text_size);
+  DrawTraceText(canvas, area, right.tl(), s.trace(), text_size);
 }
 
 }  // namespace
@@ -196,17 +223,23 @@ cv::Size PlanningPanelSize(const PlanningSnapshot& s, const PanelStyle& style,
           images.height + static_cast<int>(std::lround(LegendHeight(rows, u)))};
 }
 
+double PlanningImagesArea(const PlanningSnapshot& s, cv::Size2d cell,
+                          const PanelStyle& style, const TextMetrics& metrics) {
+  const cv::Rect2d area = ImagesArea(cv::Rect2d(cv::Point2d(), cell),
+                                     Entries(s), style.text_size, metrics);
+  return 2.0 * PlaceImages(area, s.image_size()).left.area();
+}
+
 void DrawPlanningPanel(Canvas& canvas, const cv::Rect2d& where,
                        const PlanningSnapshot& s, const PanelStyle& style) {
   const double u = style.text_size / kSmallestText;
   const std::vector<TraceLegendEntry> entries = Entries(s);
-  const double legend_h = LegendHeight(
-      LegendRows(entries, where.width, style.text_size, canvas), u);
-  const cv::Rect2d images(where.x, where.y, where.width,
-                          std::max(1.0, where.height - legend_h));
+  const cv::Rect2d images = ImagesArea(where, entries, style.text_size, canvas);
   canvas.FillRect(images, kLegendBackground);
   DrawImages(canvas, images, s, style.text_size);
-  DrawLegend(canvas, {where.x, images.y + images.height, where.width, legend_h},
+  DrawLegend(canvas,
+             {where.x, images.y + images.height, where.width,
+              where.height - images.height},
              entries, style.text_size);
   if (!style.title.empty()) {
     canvas.Text({where.x + 8.0 * u, where.y + 22.0 * u}, style.title,

@@ -24,6 +24,11 @@ cv::Size PlanningPanelSize(const PlanningSnapshot& snapshot,
                            const PanelStyle& style, const TextMetrics& metrics,
                            bool stacked = false);
 
+// The area (px^2) the images of a panel drawn in a cell of `cell` px get,
+// what the legend leaves of it: what a video's layout makes large.
+double PlanningImagesArea(const PlanningSnapshot& snapshot, cv::Size2d cell,
+                          const PanelStyle& style, const TextMetrics& metrics);
+
 // The planning panel of one tick in `where`: with a camera, its label
 // view beside the planner's own image (POVNav's navigability image) or
 // the mask, shaded, with the trace drawn over it (horizon, POG, Pareto set,

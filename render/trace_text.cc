@@ -80,7 +80,7 @@ std::vector<TraceLegendEntry> TraceLegendEntries(const PlannerTrace& trace) {
     add(p.name, FromTrace(p.color), false);
   }
   if (scored) {
-    add("arcs: green best .. red worst score", ScoreColour(1.0), true);
+    add("arcs: green best, red worst", ScoreColour(1.0), true);
   }
   return entries;
 }

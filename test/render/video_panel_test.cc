@@ -1,5 +1,6 @@
 // A video's pieces: the panel of a planner without a camera shows what it
-// was given (never a dark box), and the frame's layout fills the frame.
+// was given (never a dark box), and the frame's layout fills the frame,
+// sharing it between the map and the panels.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -53,37 +54,41 @@ TEST(VideoPanel, AFullKnowledgePlannersPanelShowsItsObstacles) {
   EXPECT_EQ(panel.at<cv::Vec3b>(at), cv::Vec3b(90, 120, 150));
 }
 
-double Covered(const FrameLayout& layout) {
-  double area = layout.map.area();
-  for (const cv::Rect& r : layout.panels) {
-    area += r.area();
-  }
-  return area;
-}
-
-TEST(VideoPanel, TheLayoutFillsTheFrameWithoutOverlaps) {
+TEST(VideoPanel, TheLayoutTilesTheFrameAndGivesThePanelsTheirShare) {
   const cv::Size frame(1920, 1080);
   const cv::Rect all(cv::Point(), frame);
+  // A panel's pictures: two 4:3 images side by side, fitted.
+  const auto shown = [](int, cv::Size2d cell) {
+    const double k = std::min(cell.width / 1280.0, cell.height / 480.0);
+    return k * k * 1280.0 * 480.0;
+  };
   for (int n = 1; n <= 6; ++n) {
-    const FrameLayout layout =
-        LayOutFrame(frame, {660, 700}, {1280, 600}, {640, 1080}, n);
+    const FrameLayout layout = LayOutFrame(frame, {660, 700}, n, shown);
     ASSERT_EQ(layout.panels.size(), static_cast<size_t>(n));
     EXPECT_EQ(layout.map & all, layout.map);
+    double cells = 0.0;
     for (size_t i = 0; i < layout.panels.size(); ++i) {
       EXPECT_EQ(layout.panels[i] & all, layout.panels[i]) << n;
       EXPECT_TRUE((layout.panels[i] & layout.map).empty()) << n;
       for (size_t j = i + 1; j < layout.panels.size(); ++j) {
         EXPECT_TRUE((layout.panels[i] & layout.panels[j]).empty()) << n;
       }
+      cells += layout.panels[i].area();
     }
-    // The cells tile the right of the map: the map's box and the cells
-    // cover the frame but for the map's letterbox.
-    EXPECT_GT(Covered(layout), 0.85 * frame.area()) << n;
-    // The map keeps its aspect.
+    // The cells tile everything right of the map: no empty part.
+    EXPECT_EQ(cells, (frame.width - layout.map.width) * frame.height) << n;
+    // The map keeps its aspect, and is neither all nor nothing.
     EXPECT_NEAR(static_cast<double>(layout.map.width) / layout.map.height,
                 660.0 / 700.0, 0.01)
         << n;
+    EXPECT_GT(layout.map.width, 0.15 * frame.width) << n;
+    EXPECT_LT(layout.map.width, 0.86 * frame.width) << n;
   }
+  // One panel of 1280 x 480 beside a map of 660 x 700 in 1920 x 1080: the
+  // product of their areas, w^2 (700/660) (1920 - w)^2 (480/1280) while
+  // both are width-bound, is largest at w = 960, the halves.
+  const FrameLayout one = LayOutFrame(frame, {660, 700}, 1, shown);
+  EXPECT_NEAR(one.map.width, 960, 20);
 }
 
 }  // namespace
