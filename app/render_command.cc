@@ -81,9 +81,6 @@ MapStyle MapStyleOf(const CliArgs& args, const Scenario& scenario,
                     const std::vector<MapTrack>& tracks) {
   MapStyle style;
   style.pixels_per_metre = args.Int("scale").value_or(kMapPixelsPerMetre);
-  if (style.pixels_per_metre <= 0) {
-    args.Fail("--scale", "must be > 0");
-  }
   if (args.Has("crop")) {
     style.view = DrawnBounds(scenario, start, goal, tracks);
   }
@@ -186,12 +183,17 @@ int RenderVideo(const CliArgs& args, const EpisodeReplays& replays,
   for (const char* option : {"scale", "crop"}) {
     if (args.Has(option)) {
       args.Fail(std::string("--") + option,
-                "is for map, tick and scenario: a video's map fills its "
-                "part of the 1920 x 1080 frame");
+                "not for video (its map fills its part of the 1920 x 1080 "
+                "frame); use it with map, tick or scenario");
     }
   }
   VideoOptions options;
   options.quiet = args.Has("quiet");
+  const double rate = replays.prepared().scenario.robot.control_rate;
+  options.fps = args.Int("fps").value_or(static_cast<int>(std::lround(rate)));
+  if (options.fps <= 0) {
+    args.Fail("--fps", "must be > 0");
+  }
   std::vector<Replay> runs;
   const auto planners = replays.Planners(args);
   for (size_t i = 0; i < planners.size(); ++i) {
@@ -200,11 +202,6 @@ int RenderVideo(const CliArgs& args, const EpisodeReplays& replays,
                 << i + 1 << "/" << planners.size() << ")\n";
     }
     runs.push_back(replays.Run(*planners[i], true, -1));
-  }
-  const double rate = replays.prepared().scenario.robot.control_rate;
-  options.fps = args.Int("fps").value_or(static_cast<int>(std::lround(rate)));
-  if (options.fps <= 0) {
-    args.Fail("--fps", "must be > 0");
   }
   const VideoFrames frames(replays, runs, options);
   const size_t written = WriteVideo(frames, options, out);
@@ -305,6 +302,9 @@ int RunRenderCommand(const std::vector<std::string>& argv) {
   CheckOut(args, out, what == "video");
   if (args.GetInt("tick") < 0) {
     args.Fail("--tick", "must be >= 0");
+  }
+  if (args.Int("scale").value_or(1) <= 0) {
+    args.Fail("--scale", "must be > 0");
   }
   if (what == "scenario") {
     return RenderScenario(args, out);

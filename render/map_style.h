@@ -46,7 +46,7 @@ struct MapGeometry {
   double text_size = 13.5;
   double unit = 1.0;  // text_size / 13.5: px per px of the smallest map.
   int margin = 30;
-  int width = 0;         // px, the whole picture.
+  int width = 0;  // px, the view and its margins (MapFigure may widen it).
   int arena_height = 0;  // px, the view and its margins (legend below).
 
   cv::Point2d Pixel(const Eigen::Vector2d& world) const;

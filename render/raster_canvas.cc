@@ -45,9 +45,6 @@ double RasterTextMetrics::TextWidth(const std::string& text,
 RasterCanvas::RasterCanvas(cv::Size size, const Rgb& background)
     : image_(size, CV_8UC3, Bgr(background)), clip_(cv::Point(), size) {}
 
-RasterCanvas::RasterCanvas(cv::Mat image)
-    : image_(std::move(image)), clip_(cv::Point(), image_.size()) {}
-
 void RasterCanvas::Clip(const cv::Rect2d& r) {
   clip_ = cv::Rect(cv::Point(r.tl()), cv::Point(r.br())) &
           cv::Rect(cv::Point(), image_.size());

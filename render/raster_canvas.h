@@ -21,8 +21,6 @@ class RasterTextMetrics : public TextMetrics {
 class RasterCanvas : public Canvas {
  public:
   RasterCanvas(cv::Size size, const Rgb& background);
-  // Draws on `image` itself (BGR, CV_8UC3).
-  explicit RasterCanvas(cv::Mat image);
 
   const cv::Mat& image() const { return image_; }
 
@@ -44,8 +42,9 @@ class RasterCanvas : public Canvas {
  private:
   // The clipped part of the image, and a point on it.
   cv::Mat Target() { return image_(clip_); }
-  cv::Point2d OnTarget(const cv::Point2d& p) const { return p - clip_tl(); }
-  cv::Point2d clip_tl() const { return {double(clip_.x), double(clip_.y)}; }
+  cv::Point2d OnTarget(const cv::Point2d& p) const {
+    return p - cv::Point2d(clip_.tl());
+  }
   std::vector<cv::Point> OnTarget(const std::vector<cv::Point2d>& p) const;
   void Dashed(const cv::Point2d& a, const cv::Point2d& b, const Stroke& s);
 

@@ -166,5 +166,24 @@ TEST_F(VectorRender, AnUnknownExtensionIsOneLineListingTheKnownOnes) {
   EXPECT_FALSE(std::filesystem::exists(*dir_ + "/map.gif"));
 }
 
+TEST_F(VectorRender, CropShrinksTheMapAndVideoRefusesScaleAndCrop) {
+  const cv::Mat full = cv::imread(Render("map --episode env1:0", "full.png"));
+  const cv::Mat crop =
+      cv::imread(Render("map --episode env1:0 --crop", "crop.png"));
+  ASSERT_FALSE(full.empty());
+  ASSERT_FALSE(crop.empty());
+  // env1 is 30 m square; its pairs are 5 to 9 m apart (the tiny suite).
+  EXPECT_LT(crop.cols * crop.rows, full.cols * full.rows / 2);
+  for (const std::string option : {"--scale 10", "--crop"}) {
+    const auto r = testing::RunPovbench("render video " + *dir_ +
+                                        "/r.json --episode env1:0 " + option +
+                                        " --out " + *dir_ + "/v.mp4");
+    EXPECT_EQ(r.status, 2) << option;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("not for video")) << option;
+  }
+  EXPECT_FALSE(std::filesystem::exists(*dir_ + "/v.mp4"));
+}
+
 }  // namespace
 }  // namespace povbench
