@@ -82,9 +82,8 @@ MapLegend MapLegend::Of(const Scenario& s, const std::vector<MapTrack>& tracks,
   MapLegend legend;
   legend.items = Items(s, tracks);
   legend.line_height = kLineHeight * u;
-  const double first_x = BarRight(g).x + 6.0 * u +
-                         metrics.TextWidth(kScaleBarLabel, g.text_size) +
-                         kItemGap * u;
+  // 50 px after the bar, room for its label, as the maps always had it.
+  const double first_x = BarRight(g).x + 50.0 * u;
   double x = first_x;
   int line = 0;
   for (const LegendItem& item : legend.items) {

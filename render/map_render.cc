@@ -23,7 +23,8 @@ constexpr double kTitleSize = 15.0;
 Rgb ClassColour(const ClassSet& classes, uint8_t id, double lighten = 0.0) {
   const auto rgb = classes.Rgb(id);
   auto mix = [&](uint8_t c) {
-    return static_cast<uint8_t>(std::lround(c + (255 - c) * lighten));
+    // As OpenCV rounds a cv::Scalar (half to even), so PNGs stay as they were.
+    return static_cast<uint8_t>(cvRound(c + (255 - c) * lighten));
   };
   return {mix(rgb[0]), mix(rgb[1]), mix(rgb[2])};
 }
