@@ -5,6 +5,7 @@ add_library(povbench_app
   command_spec.cc
   commands.cc
   data_paths.cc
+  did_you_mean.cc
   export_command.cc
   gate_command.cc
   html_command.cc
@@ -19,6 +20,8 @@ add_library(povbench_app
   python_planners.cc
   progress.cc
   render_command.cc
+  render_replay.cc
+  render_video.cc
   run_command.cc
   table_command.cc
   table_options.cc
