@@ -86,4 +86,14 @@ std::string DidYouMean(std::string_view given,
   return name ? "; did you mean \"" + *name + "\"?" : "";
 }
 
+std::string UnknownValue(std::string_view kind, std::string_view given,
+                         const std::vector<std::string>& known) {
+  std::string list;
+  for (const std::string& k : known) {
+    list += (list.empty() ? "" : ", ") + k;
+  }
+  return "unknown " + std::string(kind) + " \"" + std::string(given) + "\"" +
+         DidYouMean(given, known) + " (known: " + list + ")";
+}
+
 }  // namespace povbench

@@ -19,4 +19,9 @@ std::optional<std::string> NearestName(std::string_view given,
 std::string DidYouMean(std::string_view given,
                        const std::vector<std::string>& known);
 
+// "unknown KIND \"given\"; did you mean \"x\"? (known: a, b, c)": the
+// problem of an option value that is none of `known`.
+std::string UnknownValue(std::string_view kind, std::string_view given,
+                         const std::vector<std::string>& known);
+
 }  // namespace povbench

@@ -11,15 +11,23 @@ namespace povbench {
 
 namespace {
 
-// The variants of the suites of --suite (by default the paper suite, when
-// it is found): each name with its type and the parameters it changes.
-void PrintVariants(const CliArgs& args, const PlannerRegistry& registry) {
+// The suite files of --suite (by default the paper suite, when it is
+// found), resolved as `run` resolves them.
+std::vector<std::string> SuiteFiles(const CliArgs& args) {
   std::vector<std::string> files = args.Values("suite");
   if (files.empty()) {
     files.push_back(DefaultDataPath("scenarios/suites/paper.json"));
   }
   for (std::string& file : files) {
     file = InputPath(file);
+  }
+  return files;
+}
+
+// The variants of those suites: each name with its type and the
+// parameters it changes.
+void PrintVariants(const CliArgs& args, const PlannerRegistry& registry) {
+  for (const std::string& file : SuiteFiles(args)) {
     const Suite suite = LoadSuiteOrScenario(file, registry);
     std::cout << "variants of " << file
               << " (the names --planners, --param and reports use):\n";
@@ -89,17 +97,12 @@ void PrintType(const PlannerInfo& info) {
   std::cout << "\n";
 }
 
-// The suites' variants (those of --suite, by default the paper suite's).
+// The variants of the suites of --suite.
 std::vector<PlannerVariant> SuiteVariants(const CliArgs& args,
                                           const PlannerRegistry& registry) {
-  std::vector<std::string> files = args.Values("suite");
-  if (files.empty()) {
-    files.push_back(DefaultDataPath("scenarios/suites/paper.json"));
-  }
   std::vector<PlannerVariant> variants;
-  for (const std::string& file : files) {
-    for (PlannerVariant& v :
-         LoadSuiteOrScenario(InputPath(file), registry).planners) {
+  for (const std::string& file : SuiteFiles(args)) {
+    for (PlannerVariant& v : LoadSuiteOrScenario(file, registry).planners) {
       variants.push_back(std::move(v));
     }
   }

@@ -53,9 +53,7 @@ PowerFormat ParsePowerFormat(const CliArgs& args) {
   if (text == "json") {
     return PowerFormat::kJson;
   }
-  args.Fail("--format", "unknown format \"" + text + "\"" +
-                            DidYouMean(text, {"md", "csv", "json"}) +
-                            " (known: md, csv, json)");
+  args.Fail("--format", UnknownValue("format", text, {"md", "csv", "json"}));
 }
 
 }  // namespace

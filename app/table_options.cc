@@ -13,9 +13,7 @@ TableFormat ParseTableFormat(const std::string& text) {
   if (text == "latex" || text == "tex")
     return TableFormat::kLatex;
   throw InputError("povbench table", "--format",
-                   "unknown format \"" + text + "\"" +
-                       DidYouMean(text, {"md", "csv", "latex"}) +
-                       " (known: md, csv, latex)");
+                   UnknownValue("format", text, {"md", "csv", "latex"}));
 }
 
 TableLayout ParseTableLayout(const std::string& text) {
@@ -24,9 +22,7 @@ TableLayout ParseTableLayout(const std::string& text) {
   if (text == "wide")
     return TableLayout::kWide;
   throw InputError("povbench table", "--layout",
-                   "unknown layout \"" + text + "\"" +
-                       DidYouMean(text, {"long", "wide"}) +
-                       " (known: long, wide)");
+                   UnknownValue("layout", text, {"long", "wide"}));
 }
 
 ComputeColumns ParseComputeColumns(const std::string& text) {
@@ -37,9 +33,7 @@ ComputeColumns ParseComputeColumns(const std::string& text) {
   if (text == "both")
     return ComputeColumns::kBoth;
   throw InputError("povbench table", "--compute",
-                   "unknown clock \"" + text + "\"" +
-                       DidYouMean(text, {"wall", "cpu", "both"}) +
-                       " (known: wall, cpu, both)");
+                   UnknownValue("clock", text, {"wall", "cpu", "both"}));
 }
 
 }  // namespace povbench
